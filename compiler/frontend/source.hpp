@@ -1,0 +1,76 @@
+#pragma once
+// Source text of the KB files a compilation reads, with a line table per file
+// so that a byte offset maps to line and column (columns count code points,
+// so a caret lands under a Unicode operator such as `⊓`).
+
+#include <cstdint>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace tino {
+
+using FileId = std::uint32_t;
+
+// A half-open byte range [begin, end) inside one file.
+struct SourceLoc {
+  FileId file = 0;
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+  // Nonzero when the node was made by expanding a family (`for X in ...`):
+  // index into SourceManager::expansions(), so that a diagnostic can say which
+  // member of the family it is about.
+  std::uint32_t expansion = 0;
+
+  friend bool operator==(const SourceLoc&, const SourceLoc&) = default;
+};
+
+struct LineColumn {
+  std::uint32_t line = 1;    // 1-based
+  std::uint32_t column = 1;  // 1-based, in code points
+};
+
+class SourceFile {
+ public:
+  SourceFile(std::string path, std::string text);
+
+  const std::string& path() const { return path_; }
+  std::string_view text() const { return text_; }
+  LineColumn line_column(std::uint32_t offset) const;
+  // The text of a 1-based line, without its newline.
+  std::string_view line_text(std::uint32_t line) const;
+
+ private:
+  std::string path_;
+  std::string text_;
+  std::vector<std::uint32_t> line_starts_;
+};
+
+// One expansion of a family: where the `for` is and which values it bound,
+// e.g. "X = 12".
+struct Expansion {
+  SourceLoc family;
+  std::string bindings;
+};
+
+// Owns every file of a compilation; FileIds index into it and stay valid.
+class SourceManager {
+ public:
+  SourceManager() { expansions_.push_back({}); }  // index 0 means "not expanded"
+
+  FileId add(std::string path, std::string text);
+  const SourceFile& file(FileId id) const { return files_.at(id); }
+  std::size_t size() const { return files_.size(); }
+
+  std::uint32_t add_expansion(Expansion expansion);
+  const Expansion& expansion(std::uint32_t index) const { return expansions_.at(index); }
+
+ private:
+  std::vector<SourceFile> files_;
+  std::vector<Expansion> expansions_;
+};
+
+// Number of UTF-8 code points in `bytes` (continuation bytes are not counted).
+std::uint32_t count_code_points(std::string_view bytes);
+
+}  // namespace tino
