@@ -1,0 +1,2 @@
+add_executable(bench_foe bench_foe.cpp)
+target_link_libraries(bench_foe PRIVATE tino_driver tino_bench_generator CLI11::CLI11)

@@ -1,0 +1,83 @@
+#pragma once
+// One run of tinoc's pipeline, stage by stage: parse -> elaborate -> reason ->
+// FOE (-> plan, in the planner's stages). Each stage reports into one
+// DiagnosticEngine and says whether the next may run; the driver (tinoc.cpp)
+// strings them together, and tests call them one by one.
+
+#include <chrono>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "foe/foe.hpp"
+#include "frontend/ast.hpp"
+#include "frontend/diagnostics.hpp"
+#include "kb/model.hpp"
+#include "reasoner/reasoner.hpp"
+
+namespace tino::driver {
+
+struct PhaseTime {
+  std::string phase;
+  double seconds = 0;
+};
+
+class Compilation {
+ public:
+  Compilation();
+
+  // Parses the KB files (or "-" for standard input) as one KB, in order.
+  bool parse(const std::vector<std::string>& paths);
+  // For tests: one KB given as text.
+  bool parse_text(std::string display_path, std::string text);
+  bool elaborate();
+  // Builds the reasoner; reports concepts that are incoherent by themselves.
+  bool reason();
+  // A concept expression from the command line, resolved against the KB.
+  std::optional<kb::Expr> resolve_expression(const std::string& origin, const std::string& text);
+  // Creates the FOE rooted at `init` (the KB's init unless overridden);
+  // `build_whole` expands all of it.
+  bool make_foe(const std::optional<kb::Expr>& init_override, bool build_whole, std::size_t max_states);
+  // Reports a Foe::Problem (clash, state limit) as a diagnostic.
+  void report_foe_problem();
+  // Warnings that need the whole FOE: actions it never uses.
+  void warn_unused_actions();
+
+  SourceManager& sources() { return *sources_; }
+  DiagnosticEngine& diagnostics() { return *diagnostics_; }
+  const ast::KnowledgeBase& ast() const { return ast_; }
+  const kb::Model& model() const { return *model_; }
+  reasoner::Reasoner& reasoner() { return *reasoner_; }
+  foe::Foe& foe() { return *foe_; }
+  bool has_foe() const { return foe_ != nullptr; }
+  const std::vector<PhaseTime>& times() const { return times_; }
+  // Time spent in a phase, accumulated.
+  void record_time(const std::string& phase, std::chrono::steady_clock::duration elapsed);
+
+ private:
+  std::unique_ptr<SourceManager> sources_;  // stable address for the engine
+  std::unique_ptr<DiagnosticEngine> diagnostics_;
+  ast::KnowledgeBase ast_;
+  std::optional<kb::Model> model_;
+  std::unique_ptr<reasoner::Reasoner> reasoner_;  // refers to *model_
+  std::unique_ptr<foe::Foe> foe_;                 // refers to *reasoner_
+  std::vector<PhaseTime> times_;
+};
+
+// Scope timer that adds to a Compilation's phase times.
+class PhaseTimer {
+ public:
+  PhaseTimer(Compilation& compilation, std::string phase)
+      : compilation_(compilation), phase_(std::move(phase)), start_(std::chrono::steady_clock::now()) {}
+  ~PhaseTimer() { compilation_.record_time(phase_, std::chrono::steady_clock::now() - start_); }
+  PhaseTimer(const PhaseTimer&) = delete;
+  PhaseTimer& operator=(const PhaseTimer&) = delete;
+
+ private:
+  Compilation& compilation_;
+  std::string phase_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace tino::driver
