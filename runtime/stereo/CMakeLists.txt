@@ -1,0 +1,18 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio)
+find_package(nlohmann_json REQUIRED)
+add_library(tino_stereo
+  multires.cpp
+  lens.cpp
+  hough.cpp
+  plumb_line.cpp
+  triangulation.cpp
+  calibration_file.cpp
+  frame_source.cpp
+  range_sensor.cpp
+)
+target_include_directories(tino_stereo PUBLIC ${PROJECT_SOURCE_DIR}/runtime ${OpenCV_INCLUDE_DIRS})
+# calib3d holds cv::StereoBM; videoio the V4L2 frame source.
+target_link_libraries(tino_stereo PUBLIC opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio
+  PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
+add_subdirectory(tools)

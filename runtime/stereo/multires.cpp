@@ -1,0 +1,155 @@
+#include "stereo/multires.hpp"
+
+#include <algorithm>
+#include <fmt/format.h>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace tino::stereo {
+
+void MultiresParams::validate() const {
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    const auto& l = levels[i];
+    if (l.num_disparities <= 0 || l.num_disparities % 16 != 0)
+      throw std::invalid_argument(fmt::format(
+          "level {}: num_disparities {} is not a positive multiple of 16 (StereoBM's rule)", i,
+          l.num_disparities));
+    if (l.block_size < 5 || l.block_size > 255 || l.block_size % 2 == 0)
+      throw std::invalid_argument(
+          fmt::format("level {}: block_size {} must be odd and in 5..255", i, l.block_size));
+  }
+  if (!(low_threshold > mid_threshold) || mid_threshold < 0)
+    throw std::invalid_argument(fmt::format(
+        "fusion thresholds must satisfy low ({}) > mid ({}) >= 0", low_threshold, mid_threshold));
+  if (line_rows < 1) throw std::invalid_argument("line_rows must be at least 1");
+  if (band_rows < 0) throw std::invalid_argument("band_rows must be >= 0");
+}
+
+cv::Mat match_stereo_bm(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
+                        const MultiresParams& common) {
+  auto bm = cv::StereoBM::create(level.num_disparities, level.block_size);
+  bm->setTextureThreshold(common.texture_threshold);
+  bm->setUniquenessRatio(common.uniqueness_ratio);
+  bm->setSpeckleWindowSize(common.speckle_window);
+  bm->setSpeckleRange(common.speckle_range);
+  bm->setDisp12MaxDiff(common.left_right_max_diff);
+  cv::Mat raw;
+  bm->compute(left, right, raw);
+  // StereoBM returns 16x fixed point; anything below minDisparity (0) is "no match".
+  cv::Mat out(raw.size(), CV_32F);
+  for (int r = 0; r < raw.rows; ++r) {
+    const auto* src = raw.ptr<short>(r);
+    auto* dst = out.ptr<float>(r);
+    for (int c = 0; c < raw.cols; ++c) dst[c] = src[c] < 0 ? kInvalid : src[c] / 16.0f;
+  }
+  return out;
+}
+
+namespace {
+
+// Expands a map of width w/factor to width w by column replication and scales
+// its disparities to full-width pixels; NaN stays NaN.
+cv::Mat expand(const cv::Mat& map, int factor, int full_width) {
+  cv::Mat out(map.rows, full_width, CV_32F);
+  for (int r = 0; r < map.rows; ++r) {
+    const auto* src = map.ptr<float>(r);
+    auto* dst = out.ptr<float>(r);
+    for (int c = 0; c < full_width; ++c) {
+      const int sc = std::min(c / factor, map.cols - 1);
+      dst[c] = src[sc] * static_cast<float>(factor);
+    }
+  }
+  return out;
+}
+
+cv::Mat shrink_width(const cv::Mat& img, int factor) {
+  cv::Mat out;
+  cv::resize(img, out, cv::Size(img.cols / factor, img.rows), 0, 0, cv::INTER_AREA);
+  return out;
+}
+
+}  // namespace
+
+cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter,
+                         float low_threshold, float mid_threshold) {
+  CV_Assert(full.size() == half.size() && full.size() == quarter.size());
+  cv::Mat out(full.size(), CV_32F);
+  for (int r = 0; r < full.rows; ++r) {
+    const auto* f = full.ptr<float>(r);
+    const auto* h = half.ptr<float>(r);
+    const auto* q = quarter.ptr<float>(r);
+    auto* o = out.ptr<float>(r);
+    for (int c = 0; c < full.cols; ++c) {
+      // NaN compares false, so an invalid coarse value falls through to the finer level.
+      if (q[c] > low_threshold)
+        o[c] = q[c];
+      else if (h[c] > mid_threshold)
+        o[c] = h[c];
+      else
+        o[c] = f[c];
+    }
+  }
+  return out;
+}
+
+DisparityLine sample_line(const cv::Mat& map, int rows) {
+  DisparityLine line;
+  line.image_width = map.cols;
+  line.disparity.assign(map.cols, kInvalid);
+  const int r0 = std::max(0, map.rows / 2 - rows / 2);
+  const int r1 = std::min(map.rows, r0 + rows);
+  std::vector<float> values;
+  for (int c = 0; c < map.cols; ++c) {
+    values.clear();
+    for (int r = r0; r < r1; ++r) {
+      const float v = map.at<float>(r, c);
+      if (is_valid(v)) values.push_back(v);
+    }
+    // A majority of the rows must agree on a match, so one stray row does not make a reading.
+    if (values.empty() || values.size() * 2 < static_cast<std::size_t>(r1 - r0)) continue;
+    auto mid = values.begin() + static_cast<std::ptrdiff_t>(values.size() / 2);
+    std::nth_element(values.begin(), mid, values.end());
+    line.disparity[c] = *mid;
+  }
+  return line;
+}
+
+MultiresStereo::MultiresStereo(MultiresParams params) : params_(params) { params_.validate(); }
+
+MultiresResult MultiresStereo::compute(const cv::Mat& left_in, const cv::Mat& right_in) const {
+  if (left_in.empty() || right_in.empty()) throw std::invalid_argument("empty stereo image");
+  if (left_in.size() != right_in.size())
+    throw std::invalid_argument(fmt::format("stereo images differ in size: {}x{} and {}x{}",
+                                            left_in.cols, left_in.rows, right_in.cols,
+                                            right_in.rows));
+  if (left_in.type() != CV_8UC1 || right_in.type() != CV_8UC1)
+    throw std::invalid_argument("stereo images must be 8-bit grey");
+  const int needed = 4 * (params_.levels[2].num_disparities + params_.levels[2].block_size);
+  if (left_in.cols < needed || left_in.cols % 4 != 0)
+    throw std::invalid_argument(fmt::format(
+        "image width {} must be a multiple of 4 and at least {} for these levels", left_in.cols,
+        needed));
+  cv::Mat left = left_in, right = right_in;
+  if (params_.band_rows > 0 && params_.band_rows < left_in.rows) {
+    const cv::Rect band(0, (left_in.rows - params_.band_rows) / 2, left_in.cols, params_.band_rows);
+    left = left_in(band);
+    right = right_in(band);
+  }
+
+  MultiresResult result;
+  for (int level = 0; level < 3; ++level) {
+    const int factor = 1 << level;
+    const cv::Mat l = level == 0 ? left : shrink_width(left, factor);
+    const cv::Mat r = level == 0 ? right : shrink_width(right, factor);
+    const cv::Mat d = match_stereo_bm(l, r, params_.levels[level], params_);
+    result.level_maps[level] = level == 0 ? d : expand(d, factor, left.cols);
+    result.level_lines[level] = sample_line(result.level_maps[level], params_.line_rows);
+  }
+  result.fused = fuse_disparities(result.level_maps[0], result.level_maps[1], result.level_maps[2],
+                                  params_.low_threshold, params_.mid_threshold);
+  result.fused_line = sample_line(result.fused, params_.line_rows);
+  return result;
+}
+
+}  // namespace tino::stereo

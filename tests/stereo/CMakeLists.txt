@@ -1,0 +1,11 @@
+find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
+
+tino_add_test(test_stereo_multires
+  SOURCES test_multires_aloe.cpp test_pipeline_units.cpp
+  LIBS tino_stereo fmt::fmt
+  LABELS stereo)
+
+tino_add_test(test_stereo_calibration
+  SOURCES test_plumb_line.cpp test_pipeline_units.cpp
+  LIBS tino_stereo fmt::fmt opencv_calib3d
+  LABELS stereo)
