@@ -1,7 +1,7 @@
 # The tinoc driver: the pipeline as a library (for tests) and the executable.
-add_library(tino_driver compilation.cpp)
+add_library(tino_driver compilation.cpp planning.cpp output_files.cpp)
 target_include_directories(tino_driver PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
-target_link_libraries(tino_driver PUBLIC tino_frontend tino_kb tino_reasoner tino_foe)
+target_link_libraries(tino_driver PUBLIC tino_frontend tino_kb tino_reasoner tino_foe tino_planner)
 
 add_executable(tinoc tinoc.cpp)
-target_link_libraries(tinoc PRIVATE tino_driver CLI11::CLI11)
+target_link_libraries(tinoc PRIVATE tino_driver tino_codegen CLI11::CLI11)

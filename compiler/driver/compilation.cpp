@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "frontend/parse.hpp"
 #include "kb/elaborate.hpp"
 
@@ -24,6 +26,7 @@ void Compilation::record_time(const std::string& phase, std::chrono::steady_cloc
 bool Compilation::parse(const std::vector<std::string>& paths) {
   PhaseTimer timer(*this, "parse");
   for (const std::string& path : paths) {
+    main_files_.push_back(static_cast<FileId>(sources_->size()));
     ast::KnowledgeBase part = parse_kb_file(path, *sources_, *diagnostics_);
     ast_.statements.insert(ast_.statements.end(), std::make_move_iterator(part.statements.begin()),
                            std::make_move_iterator(part.statements.end()));
@@ -33,8 +36,13 @@ bool Compilation::parse(const std::vector<std::string>& paths) {
 
 bool Compilation::parse_text(std::string display_path, std::string text) {
   PhaseTimer timer(*this, "parse");
+  main_files_.push_back(static_cast<FileId>(sources_->size()));
   ast_ = parse_kb_text(std::move(display_path), std::move(text), *sources_, *diagnostics_);
   return !diagnostics_->has_errors();
+}
+
+bool Compilation::is_main_file(FileId file) const {
+  return std::find(main_files_.begin(), main_files_.end(), file) != main_files_.end();
 }
 
 bool Compilation::elaborate() {

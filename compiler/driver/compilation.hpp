@@ -52,6 +52,8 @@ class Compilation {
   foe::Foe& foe() { return *foe_; }
   bool has_foe() const { return foe_ != nullptr; }
   const std::vector<PhaseTime>& times() const { return times_; }
+  // The files named on the command line (not the ones they include).
+  bool is_main_file(FileId file) const;
   // Time spent in a phase, accumulated.
   void record_time(const std::string& phase, std::chrono::steady_clock::duration elapsed);
 
@@ -63,6 +65,7 @@ class Compilation {
   std::unique_ptr<reasoner::Reasoner> reasoner_;  // refers to *model_
   std::unique_ptr<foe::Foe> foe_;                 // refers to *reasoner_
   std::vector<PhaseTime> times_;
+  std::vector<FileId> main_files_;
 };
 
 // Scope timer that adds to a Compilation's phase times.

@@ -1,5 +1,6 @@
-// tinoc: compiles a KB into its first-order extension (and, with a goal, a
-// conditional plan). See the README for usage and exit codes.
+// tinoc: compiles a KB into its first-order extension and, for each goal, a
+// conditional plan and the C++ activities that run it. See the README for
+// usage and exit codes.
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -7,11 +8,13 @@
 #include <cstdio>
 #include <exception>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 
+#include "codegen/emit.hpp"
 #include "driver/compilation.hpp"
 #include "driver/exit_codes.hpp"
+#include "driver/output_files.hpp"
+#include "driver/planning.hpp"
 #include "foe/foe_output.hpp"
 
 namespace {
@@ -22,40 +25,19 @@ using driver::Compilation;
 struct Options {
   std::vector<std::string> kb_paths;
   std::vector<std::string> goals;
+  std::vector<std::string> tasks;
   std::string init;
   std::string dot_path;
   std::string json_path;
+  std::string output_dir;
+  std::vector<std::string> emit;
   bool stats = false;
   bool check = false;
+  bool strong = false;
+  bool weak = false;
+  bool validate = false;
   std::size_t max_states = foe::Foe::default_max_states;
 };
-
-// Writes through a temporary file and renames it, so that a failed run
-// never leaves a partial output file.
-bool write_file(const std::string& path, const std::string& text, DiagnosticEngine& diagnostics) {
-  if (path == "-") {
-    std::fwrite(text.data(), 1, text.size(), stdout);
-    return true;
-  }
-  std::filesystem::path target(path);
-  std::filesystem::path temporary = target;
-  temporary += ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    out << text;
-    if (!out) {
-      diagnostics.error(fmt::format("cannot write `{}`", path));
-      return false;
-    }
-  }
-  std::error_code error;
-  std::filesystem::rename(temporary, target, error);
-  if (error) {
-    diagnostics.error(fmt::format("cannot write `{}`: {}", path, error.message()));
-    return false;
-  }
-  return true;
-}
 
 int finish(Compilation& compilation, int code) {
   std::cerr << compilation.diagnostics().render();
@@ -77,42 +59,127 @@ void print_stats(Compilation& compilation) {
   }
 }
 
+// The goals to plan for: --goal and --task from the command line, else the
+// goals the KB files named on the command line declare.
+std::optional<std::vector<driver::GoalRequest>> goal_requests(Compilation& compilation, const Options& options) {
+  std::vector<driver::GoalRequest> requests;
+  auto resolve = [&](const std::string& text) { return compilation.resolve_expression("<command line>", text); };
+  for (const std::string& text : options.goals) {
+    auto goal = resolve(text);
+    if (!goal) return std::nullopt;
+    requests.push_back({"", *goal, std::nullopt, kb::to_string(compilation.model(), *goal), ""});
+  }
+  for (const std::string& task : options.tasks) {
+    auto colon = task.find(':');
+    auto from = resolve(task.substr(0, colon));
+    auto goal = resolve(task.substr(colon + 1));
+    if (!from || !goal) return std::nullopt;
+    requests.push_back({"", *goal, *from, kb::to_string(compilation.model(), *goal),
+                        kb::to_string(compilation.model(), *from)});
+  }
+  if (!requests.empty()) return requests;
+  for (const kb::Goal& goal : compilation.model().goals) {
+    if (!compilation.is_main_file(goal.loc.file)) continue;  // an included KB's goals are its own
+    requests.push_back({goal.name, goal.goal, goal.from, goal.text, goal.from_text});
+  }
+  return requests;
+}
+
+std::string kb_name_of(const std::string& path) {
+  if (path == "-") return "stdin";
+  return std::filesystem::path(path).stem().string();
+}
+
+// Writes the plans' outputs: the C++ activities and the plan JSON always,
+// the others when --emit asks for them.
+bool write_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const Options& options, const std::string& dir,
+                        DiagnosticEngine& diagnostics) {
+  std::vector<plan::ConditionalPlan> plans;
+  for (const driver::PlannedGoal& p : planned) plans.push_back(p.plan);
+  const std::string kb_name = plans.front().kb_name;
+  driver::OutputFiles files(dir);
+  codegen::GeneratedFiles code = codegen::emit_cpp_activities(plans);
+  files.add(code.header_name, code.header_text);
+  files.add(code.source_name, code.source_text);
+  files.add(kb_name + "_plans.json", codegen::emit_plan_json(plans));
+  for (const std::string& kind : options.emit) {
+    if (kind == "colbert") {
+      files.add(kb_name + ".colbert", codegen::emit_colbert(plans));
+    } else if (kind == "plan-dot") {
+      for (const plan::ConditionalPlan& p : plans) files.add(fmt::format("{}_{}.plan.dot", kb_name, p.goal_name), codegen::emit_plan_dot(p));
+    } else if (kind == "json") {
+      // always written
+    }
+  }
+  return files.commit(diagnostics);
+}
+
+void print_validation(const plan::ConditionalPlan& plan) {
+  std::cout << "validation (every consistent world of the propositions the plan senses):\n";
+  for (const plan::WorldOutcome& row : plan.worlds) {
+    std::string world;
+    for (const auto& [name, value] : row.world) world += fmt::format("{}{}={}", world.empty() ? "" : " ", name, value ? "T" : "F");
+    std::cout << fmt::format("  {:<40} p={:<8.4g} {:<7} cost {}\n", world.empty() ? "(no sensing)" : world, row.probability,
+                             row.success ? "SUCCESS" : "FAIL", row.cost);
+  }
+}
+
 int run(const Options& options) {
   Compilation compilation;
   if (!compilation.parse(options.kb_paths) || !compilation.elaborate() || !compilation.reason()) {
     return finish(compilation, driver::exit_input_error);
   }
-  std::optional<kb::Expr> init;
+  std::optional<kb::Expr> init = compilation.model().init;
   if (!options.init.empty()) {
     init = compilation.resolve_expression("<command line>", options.init);
     if (!init) return finish(compilation, driver::exit_input_error);
   }
-  std::optional<kb::Expr> goal;
-  if (!options.goals.empty()) {
-    goal = compilation.resolve_expression("<command line>", options.goals.front());
-    if (!goal) return finish(compilation, driver::exit_input_error);
-  }
+  auto requests = goal_requests(compilation, options);
+  if (!requests) return finish(compilation, driver::exit_input_error);
   if (options.check) {
     if (options.stats) print_stats(compilation);
     return finish(compilation, driver::exit_success);
   }
-  if (!compilation.make_foe(init, /*build_whole=*/true, options.max_states)) {
-    return finish(compilation, driver::exit_input_error);
-  }
-  compilation.warn_unused_actions();
 
-  foe::OutputOptions output{options.kb_paths.front(), std::nullopt, {}};
-  if (goal) {
-    output.goal = compilation.reasoner().normalize(*goal);
-    output.goal_text = kb::to_string(compilation.model(), *goal);
+  const std::string kb_name = kb_name_of(options.kb_paths.front());
+  if (!requests->empty()) {
+    driver::PlanPolicy policy = options.strong ? driver::PlanPolicy::strong
+                                : options.weak ? driver::PlanPolicy::weak
+                                               : driver::PlanPolicy::best;
+    driver::PlanningStage stage(compilation, kb_name, options.kb_paths.front());
+    std::vector<driver::PlannedGoal> planned = stage.run(*requests, init, policy, options.max_states);
+    if (compilation.diagnostics().has_errors()) return finish(compilation, driver::exit_input_error);
+    for (const driver::PlannedGoal& p : planned) {
+      std::cout << fmt::format("COND_PLAN_FOR_{}: {} from {}\n", p.plan.goal_name, p.plan.goal_text, p.plan.init_text);
+      std::cout << codegen::render_plan_listing(p.plan) << driver::plan_summary(p);
+      if (options.validate) print_validation(p.plan);
+      std::cout << "\n";
+    }
+    std::string dir = options.output_dir.empty() ? fmt::format("generated/{}", kb_name) : options.output_dir;
+    if (!write_plan_outputs(planned, options, dir, compilation.diagnostics())) {
+      return finish(compilation, driver::exit_input_error);
+    }
   }
-  if (!options.dot_path.empty() &&
-      !write_file(options.dot_path, foe::to_dot(compilation.foe(), output), compilation.diagnostics())) {
-    return finish(compilation, driver::exit_input_error);
-  }
-  if (!options.json_path.empty() &&
-      !write_file(options.json_path, foe::to_json(compilation.foe(), output), compilation.diagnostics())) {
-    return finish(compilation, driver::exit_input_error);
+
+  bool wants_foe = !options.dot_path.empty() || !options.json_path.empty() || options.stats || requests->empty();
+  if (wants_foe) {
+    if (!compilation.make_foe(init, /*build_whole=*/true, options.max_states)) {
+      return finish(compilation, driver::exit_input_error);
+    }
+    compilation.warn_unused_actions();
+    foe::OutputOptions output{options.kb_paths.front(), std::nullopt, {}};
+    if (!requests->empty() && !requests->front().from) {
+      output.goal = compilation.reasoner().normalize(requests->front().goal);
+      output.goal_text = requests->front().goal_text;
+    }
+    driver::OutputFiles files(".");
+    if (!options.dot_path.empty()) files.add(options.dot_path, foe::to_dot(compilation.foe(), output));
+    if (!options.json_path.empty()) files.add(options.json_path, foe::to_json(compilation.foe(), output));
+    if (!files.commit(compilation.diagnostics())) return finish(compilation, driver::exit_input_error);
+    if (requests->empty() && options.dot_path.empty() && options.json_path.empty() && !options.stats) {
+      std::cout << fmt::format("FOE of {}: {} states, {} edges (no goal: give --goal, or --dot/--json to see it)\n",
+                               options.kb_paths.front(), compilation.foe().size(), compilation.foe().edge_count());
+    }
   }
   if (options.stats) print_stats(compilation);
   return finish(compilation, driver::exit_success);
@@ -121,12 +188,20 @@ int run(const Options& options) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"tinoc: compiles a Tino knowledge base into its first-order extension and conditional plans"};
+  CLI::App app{"tinoc: compiles a Tino knowledge base into its first-order extension, conditional plans and C++ activities"};
   app.set_version_flag("--version", "tinoc 0.1.0");
   Options options;
   app.add_option("kb", options.kb_paths, "KB files, read as one KB in order (- reads standard input)")->required();
-  app.add_option("--goal", options.goals, "goal concept, e.g. Room12 or 'Corridor1 ⊓ LightRoom10Off'");
+  app.add_option("--goal", options.goals, "plan for this goal concept, e.g. Room12 or 'Corridor1 ⊓ LightRoom10Off' (repeatable)");
+  app.add_option("--task", options.tasks, "plan for GOAL from the initial state FROM, written FROM:GOAL (repeatable)");
   app.add_option("--init", options.init, "initial state description (overrides the KB's init)");
+  auto* strong = app.add_flag("--strong", options.strong, "fail unless every plan is strong");
+  app.add_flag("--weak", options.weak, "accept weak plans without a warning")->excludes(strong);
+  app.add_option("-o,--output", options.output_dir, "directory for the generated files (default generated/<kb name>/)");
+  app.add_option("--emit", options.emit, "further outputs: colbert, plan-dot, json")
+      ->check(CLI::IsMember({"colbert", "plan-dot", "json"}))
+      ->delimiter(',');
+  app.add_flag("--validate", options.validate, "print each plan's outcome and cost in every consistent world");
   app.add_option("--dot", options.dot_path, "write the FOE as Graphviz DOT to FILE (- for standard output)");
   app.add_option("--json", options.json_path, "write the FOE as JSON to FILE (- for standard output)");
   app.add_flag("--stats", options.stats, "print counts and the time of each phase");
@@ -138,6 +213,12 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& error) {
     int code = app.exit(error);
     return code == 0 ? driver::exit_success : driver::exit_usage_error;
+  }
+  for (const std::string& task : options.tasks) {
+    if (task.find(':') == std::string::npos) {
+      std::cerr << fmt::format("tinoc: --task needs FROM:GOAL, not `{}`\n", task);
+      return driver::exit_usage_error;
+    }
   }
   try {
     return run(options);

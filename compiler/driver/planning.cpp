@@ -1,0 +1,179 @@
+#include "driver/planning.hpp"
+
+#include <fmt/format.h>
+
+#include <chrono>
+#include <map>
+
+#include "planner/conditional_plan.hpp"
+#include "planner/planner.hpp"
+
+namespace tino::driver {
+
+PlanningStage::PlanningStage(Compilation& compilation, std::string kb_name, std::string kb_path)
+    : compilation_(compilation), kb_name_(std::move(kb_name)), kb_path_(std::move(kb_path)) {}
+
+std::vector<PlannedGoal> PlanningStage::run(std::vector<GoalRequest> requests, const std::optional<kb::Expr>& default_init,
+                                            PlanPolicy policy, std::size_t max_states) {
+  PhaseTimer timer(compilation_, "plan");
+  std::vector<PlannedGoal> planned;
+  worlds_ = std::make_unique<planner::WorldModel>(compilation_.reasoner());
+  if (worlds_->error()) {
+    compilation_.diagnostics().error(*worlds_->error());
+    return planned;
+  }
+  std::map<std::string, int> seen_names;
+  for (GoalRequest& request : requests) {
+    const std::optional<kb::Expr>& init = request.from ? request.from : default_init;
+    if (!init) {
+      compilation_.diagnostics().error(
+          fmt::format("goal `{}` has no initial state: the KB has no `init`; give one with --init or --task FROM:GOAL",
+                      request.goal_text));
+      continue;
+    }
+    if (request.name.empty()) request.name = derive_name(request, *init);
+    // Activities are named after their goals: repeated names get a suffix.
+    if (int count = ++seen_names[request.name]; count > 1) request.name += fmt::format("_{}", count);
+    if (auto result = plan_one(request, *init, policy, max_states)) planned.push_back(std::move(*result));
+  }
+  return planned;
+}
+
+// The thesis names an activity after what the goal adds to the initial
+// state: COND_PLAN_FOR_LightRoom10Off for Corridor1 ⊓ LightRoom10Off from
+// Corridor1.
+std::string PlanningStage::derive_name(const GoalRequest& request, const kb::Expr& init) {
+  reasoner::Reasoner& reasoner = compilation_.reasoner();
+  const reasoner::NormalForm& initial = reasoner.store().get(reasoner.normalize(init));
+  std::vector<std::string> parts;
+  for (kb::ConceptId c : request.goal.atoms) {
+    if (!initial.contains(c)) parts.push_back(compilation_.model().concept_name(c));
+  }
+  if (parts.empty()) {
+    for (kb::ConceptId c : request.goal.atoms) parts.push_back(compilation_.model().concept_name(c));
+  }
+  if (parts.empty()) parts.push_back("Goal");
+  return fmt::format("{}", fmt::join(parts, "_"));
+}
+
+std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy,
+                                                   std::size_t max_states) {
+  auto start = std::chrono::steady_clock::now();
+  reasoner::Reasoner& reasoner = compilation_.reasoner();
+  DiagnosticEngine& diagnostics = compilation_.diagnostics();
+  planner::PlanRequest plan_request;
+  plan_request.kb_name = kb_name_;
+  plan_request.kb_path = kb_path_;
+  plan_request.goal_name = request.name;
+  plan_request.goal_text = request.goal_text;
+  plan_request.init_text = request.from ? request.from_text : kb::to_string(compilation_.model(), init);
+  plan_request.goal = reasoner.normalize(request.goal);
+  plan_request.init = reasoner.store().get(reasoner.normalize(init));
+
+  foe::Foe foe(reasoner, plan_request.init, max_states);
+  planner::Planner search(foe, plan_request.goal, *worlds_);
+  planner::Value value;
+  std::optional<planner::PlanTree> tree = foe.problem() ? std::nullopt : search.plan(0, value);
+  if (!tree) {
+    // The FOE stopped: a clash or the state limit.
+    if (foe.problem()) {
+      const foe::Problem& problem = *foe.problem();
+      if (problem.kind == foe::Problem::Kind::state_limit) {
+        diagnostics.error(fmt::format("planning for `{}` built more than {} FOE states; stopped", request.goal_text, problem.limit))
+            .notes.push_back({"help: raise --max-states", std::nullopt});
+      } else {
+        std::vector<std::string> path;
+        for (kb::RoleId role : problem.path) path.push_back(compilation_.model().role_name(role));
+        diagnostics.error(fmt::format("the KB is inconsistent: a reachable state knows both `{}` and `{}`, which are disjoint",
+                                      compilation_.model().concept_name(problem.clash.first),
+                                      compilation_.model().concept_name(problem.clash.second)))
+            .notes.push_back({fmt::format("path from the initial state: {}", fmt::join(path, ", ")), std::nullopt});
+      }
+    }
+    return std::nullopt;
+  }
+  if (value.success <= 0) {
+    explain_no_plan(request, foe, plan_request.goal);
+    return std::nullopt;
+  }
+
+  PlannedGoal planned;
+  planned.plan = planner::to_conditional_plan(*tree, plan_request, foe);
+  if (auto problem = planner::validate(planned.plan, plan_request, reasoner, *worlds_)) {
+    diagnostics.error(fmt::format("internal: the plan for `{}` fails validation: {}", request.goal_text, *problem));
+    return std::nullopt;
+  }
+  // The search's own figures and the validation's must agree.
+  if (std::abs(planned.plan.success_probability - value.success) > 1e-6 ||
+      std::abs(planned.plan.expected_cost - value.expected_cost) > 1e-6) {
+    diagnostics.error(fmt::format("internal: for `{}` the search promised success {} and cost {}, validation found {} and {}",
+                                  request.goal_text, value.success, value.expected_cost,
+                                  planned.plan.success_probability, planned.plan.expected_cost));
+    return std::nullopt;
+  }
+  planned.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  planned.beliefs = search.stats().beliefs;
+  planned.foe_states = search.stats().foe_states;
+
+  if (!planned.plan.strong) {
+    std::vector<std::string> failing;
+    for (const plan::WorldOutcome& row : planned.plan.worlds) {
+      if (!row.success) failing.push_back(planner::describe_world(row.world));
+    }
+    if (policy == PlanPolicy::strong) {
+      Diagnostic& d = diagnostics.error(fmt::format("no strong plan for `{}`: the best plan succeeds with probability {:.4g}",
+                                                    request.goal_text, planned.plan.success_probability));
+      for (const std::string& world : failing) d.notes.push_back({fmt::format("fails when {}", world), std::nullopt});
+      return std::nullopt;
+    }
+    if (policy == PlanPolicy::best) {
+      Diagnostic& d = diagnostics.warning(fmt::format("the plan for `{}` is weak: it succeeds with probability {:.4g}",
+                                                      request.goal_text, planned.plan.success_probability));
+      for (const std::string& world : failing) d.notes.push_back({fmt::format("fails when {}", world), std::nullopt});
+    }
+  }
+  return planned;
+}
+
+// Says which part of the goal is never known, and where the parts that are
+// known can be reached (the whole FOE from this initial state is built).
+void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, reasoner::NfId goal) {
+  DiagnosticEngine& diagnostics = compilation_.diagnostics();
+  const kb::Model& model = compilation_.model();
+  Diagnostic& d = diagnostics.error(fmt::format("no plan reaches `{}`", request.goal_text), request.goal.loc);
+  if (!foe.build_all()) {
+    d.notes.push_back({"the FOE from this initial state could not be built completely", std::nullopt});
+    return;
+  }
+  reasoner::Reasoner& reasoner = foe.reasoner();
+  const reasoner::NormalForm& wanted = reasoner.store().get(goal);
+  for (kb::ConceptId c : wanted.atoms) {
+    std::vector<std::string> knowing;
+    for (foe::StateId id = 0; id < foe.size(); ++id) {
+      if (reasoner.store().get(foe.state(id).knowledge.description).contains(c)) knowing.push_back(foe::Foe::state_name(id));
+    }
+    if (knowing.empty()) {
+      d.notes.push_back({fmt::format("`{}` is known in no state reachable from the initial state", model.concept_name(c)),
+                         std::nullopt});
+    } else {
+      if (knowing.size() > 5) knowing.resize(5), knowing.push_back("...");
+      d.notes.push_back({fmt::format("`{}` is known in {}", model.concept_name(c), fmt::join(knowing, ", ")), std::nullopt});
+    }
+  }
+  d.notes.push_back({fmt::format("no reachable state knows all of the goal ({} states explored)", foe.size()), std::nullopt});
+}
+
+std::string plan_summary(const PlannedGoal& planned) {
+  const plan::ConditionalPlan& plan = planned.plan;
+  std::string out = fmt::format("kind: {}\nsuccess probability: {:.4g}\n", plan.strong ? "strong" : "weak",
+                                plan.success_probability);
+  for (const plan::WorldOutcome& row : plan.worlds) {
+    if (!row.success) out += fmt::format("fails when: {}\n", planner::describe_world(row.world));
+  }
+  out += fmt::format("expected cost: {:.4g}\nworst-case cost: {:.4g}\ntime: {:.3f} ms ({} beliefs, {} FOE states built)\n",
+                     plan.expected_cost, plan.worst_case_cost, planned.seconds * 1e3, planned.beliefs,
+                     planned.foe_states);
+  return out;
+}
+
+}  // namespace tino::driver

@@ -1,0 +1,62 @@
+#pragma once
+// The planning stage of tinoc: for each requested goal (with its initial
+// state), the best conditional plan, validated in every consistent world.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "driver/compilation.hpp"
+#include "plan/plan.hpp"
+#include "planner/world_model.hpp"
+
+namespace tino::driver {
+
+// What the user asked to plan for: a goal and, optionally, its own initial
+// state (`--task Room10:Room11`, `goal Room11 from Room10;`).
+struct GoalRequest {
+  std::string name;                 // activity suffix; derived when empty
+  kb::Expr goal;
+  std::optional<kb::Expr> from;     // the KB's (or --init's) initial state when empty
+  std::string goal_text, from_text;
+};
+
+enum class PlanPolicy {
+  best,    // emit the best plan, warn when it is weak
+  strong,  // no strong plan is an error listing the worlds where the best one fails
+  weak,    // accept the best weak plan silently
+};
+
+struct PlannedGoal {
+  plan::ConditionalPlan plan;
+  double seconds = 0;
+  std::size_t beliefs = 0;
+  std::size_t foe_states = 0;
+};
+
+class PlanningStage {
+ public:
+  PlanningStage(Compilation& compilation, std::string kb_name, std::string kb_path);
+
+  // Plans every request; reports errors (no plan, not strong under --strong,
+  // a plan that fails validation) into the compilation's diagnostics.
+  std::vector<PlannedGoal> run(std::vector<GoalRequest> requests, const std::optional<kb::Expr>& default_init,
+                               PlanPolicy policy, std::size_t max_states);
+
+ private:
+  std::optional<PlannedGoal> plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy,
+                                      std::size_t max_states);
+  std::string derive_name(const GoalRequest& request, const kb::Expr& init);
+  void explain_no_plan(const GoalRequest& request, foe::Foe& foe, reasoner::NfId goal);
+
+  Compilation& compilation_;
+  std::string kb_name_, kb_path_;
+  std::unique_ptr<planner::WorldModel> worlds_;
+};
+
+// The listing tinoc prints for a plan's numbers: kind, probability, the
+// worlds it fails in, costs.
+std::string plan_summary(const PlannedGoal& planned);
+
+}  // namespace tino::driver
