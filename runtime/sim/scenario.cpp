@@ -1,0 +1,62 @@
+#include "sim/scenario.hpp"
+
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+#include "map/tokens.hpp"
+
+namespace tino::sim {
+
+std::optional<DoorSetting> parse_door_setting(std::string_view text, std::string& error) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    error = fmt::format("`{}`: expected <door>=open or <door>=closed", text);
+    return std::nullopt;
+  }
+  const auto state = text.substr(eq + 1);
+  if (state != "open" && state != "closed") {
+    error = fmt::format("`{}`: a door is `open` or `closed`, not `{}`", text, state);
+    return std::nullopt;
+  }
+  return DoorSetting{std::string(text.substr(0, eq)), state == "open"};
+}
+
+std::optional<DoorChange> parse_door_change(std::string_view text, std::string& error) {
+  const auto colon = text.find(':');
+  const auto time = colon == std::string_view::npos ? std::nullopt : map::parse_number(text.substr(0, colon));
+  if (!time || *time < 0) {
+    error = fmt::format("`{}`: expected <seconds>:<door>=open|closed", text);
+    return std::nullopt;
+  }
+  auto setting = parse_door_setting(text.substr(colon + 1), error);
+  if (!setting) return std::nullopt;
+  return DoorChange{*time, *setting};
+}
+
+std::optional<Obstacle> parse_obstacle(std::string_view text, std::string& error) {
+  const auto words = map::split_words(text, ",");
+  std::vector<double> v;
+  for (const auto& w : words)
+    if (auto n = map::parse_number(w)) v.push_back(*n);
+  if (words.size() != 4 || v.size() != 4) {
+    error = fmt::format("`{}`: an obstacle is a box x1,y1,x2,y2 in mm", text);
+    return std::nullopt;
+  }
+  Obstacle o{{std::min(v[0], v[2]), std::min(v[1], v[3])}, {std::max(v[0], v[2]), std::max(v[1], v[3])}};
+  if (o.max.x - o.min.x <= 0 || o.max.y - o.min.y <= 0) {
+    error = fmt::format("`{}`: the box has no area", text);
+    return std::nullopt;
+  }
+  return o;
+}
+
+void apply_initial(const Scenario& scenario, World& world) {
+  for (const auto& d : scenario.doors) world.set_door_open(d.door, d.open);
+  for (const auto& c : scenario.door_changes)
+    if (!world.map().find_door(c.setting.door))
+      throw std::invalid_argument(fmt::format("the map has no door `{}`", c.setting.door));
+  for (const auto& o : scenario.obstacles) world.add_obstacle(o);
+}
+
+}  // namespace tino::sim

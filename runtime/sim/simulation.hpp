@@ -1,0 +1,82 @@
+#pragma once
+// The simulated robot: world, drive, sonar, odometry and simulated time. It
+// implements what the protocol server needs (identity, commands, SIPs) and
+// nothing of the wire; a future camera reads the same World and pose through
+// this class without any change to the protocol server.
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "pioneer/command.hpp"
+#include "pioneer/robot_params.hpp"
+#include "pioneer/sip.hpp"
+#include "sim/diff_drive.hpp"
+#include "sim/recorder.hpp"
+#include "sim/scenario.hpp"
+#include "sim/sonar_model.hpp"
+#include "sim/world.hpp"
+
+namespace tino::sim {
+
+// The protocol server's view of a robot.
+class RobotBackend {
+ public:
+  virtual ~RobotBackend() = default;
+  virtual pioneer::RobotIdentity identity() const = 0;
+  virtual void command(const pioneer::DecodedCommand& command) = 0;
+  virtual pioneer::RawSip sip() = 0;
+  // No client any more, or the client fell silent (watchdog): stop moving.
+  virtual void halt() = 0;
+};
+
+struct SimulationOptions {
+  std::string robot_name = "tino-sim";
+  std::optional<Pose2> start;   // default: the map's first RobotHome, else the origin
+  std::uint64_t seed = 1;
+  SonarOptions sonar;
+  std::string trace_path;
+};
+
+class Simulation final : public RobotBackend {
+ public:
+  static constexpr double kStepS = 0.01;   // physics step
+  static constexpr double kCycleS = 0.1;   // one SIP
+
+  Simulation(World world, pioneer::RobotParams params, Scenario scenario, SimulationOptions options);
+
+  pioneer::RobotIdentity identity() const override;
+  void command(const pioneer::DecodedCommand& command) override;
+  pioneer::RawSip sip() override;
+  void halt() override { drive_.stop(); }
+
+  // Advances simulated time by one SIP cycle.
+  void advance_cycle();
+  double time_s() const { return steps_ * kStepS; }
+  const DriveState& truth() const { return drive_.state(); }
+  Pose2 odometry() const;
+  const World& world() const { return world_; }
+  const pioneer::RobotParams& params() const { return params_; }
+  const Recorder& recorder() const { return recorder_; }
+  bool sonar_on() const { return sonar_on_; }
+  // The last sonar ranges sent (mm), one per transducer.
+  const std::vector<double>& last_sonar() const { return last_sonar_; }
+
+ private:
+  void apply_door_changes();
+  pioneer::RobotParams params_;
+  World world_;
+  Scenario scenario_;
+  SimulationOptions options_;
+  DiffDrive drive_;
+  SonarModel sonar_;
+  Recorder recorder_;
+  Pose2 odometry_origin_;
+  std::uint64_t steps_ = 0;
+  std::size_t next_change_ = 0;
+  bool sonar_on_ = true;
+  std::vector<double> last_sonar_;
+};
+
+}  // namespace tino::sim

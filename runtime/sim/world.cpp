@@ -1,0 +1,85 @@
+#include "sim/world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <stdexcept>
+
+#include <fmt/format.h>
+
+namespace tino::sim {
+
+double distance_to_segment(Point p, const Segment& s) {
+  const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
+  const double len2 = dx * dx + dy * dy;
+  double t = len2 > 0 ? ((p.x - s.a.x) * dx + (p.y - s.a.y) * dy) / len2 : 0;
+  t = std::clamp(t, 0.0, 1.0);
+  return std::hypot(p.x - (s.a.x + t * dx), p.y - (s.a.y + t * dy));
+}
+
+World::World(map::Map map) : map_(std::move(map)) {
+  for (const auto& d : map_.doors) door_open_[d.name] = true;
+  rebuild();
+}
+
+void World::set_door_open(std::string_view door, bool open) {
+  const auto it = door_open_.find(door);
+  if (it == door_open_.end()) throw std::invalid_argument(fmt::format("the map has no door `{}`", door));
+  it->second = open;
+  rebuild();
+}
+
+bool World::door_open(std::string_view door) const {
+  const auto it = door_open_.find(door);
+  return it != door_open_.end() && it->second;
+}
+
+void World::add_obstacle(Obstacle obstacle) {
+  obstacles_.push_back(obstacle);
+  rebuild();
+}
+
+void World::rebuild() {
+  walls_ = map_.lines;
+  // DATA points are walls too: a small cross the size of the map's resolution.
+  const double half = std::max(map_.resolution_mm / 2, 10.0);
+  for (const auto& p : map_.points) {
+    walls_.push_back({{p.x - half, p.y}, {p.x + half, p.y}});
+    walls_.push_back({{p.x, p.y - half}, {p.x, p.y + half}});
+  }
+  for (const auto& d : map_.doors)
+    if (!door_open(d.name)) walls_.push_back(d.gap);
+  for (const auto& o : obstacles_) {
+    const Point a = o.min, b{o.max.x, o.min.y}, c = o.max, e{o.min.x, o.max.y};
+    walls_.insert(walls_.end(), {{a, b}, {b, c}, {c, e}, {e, a}});
+  }
+}
+
+std::optional<RayHit> World::cast_ray(Point o, double heading, double max_range) const {
+  const double rx = std::cos(heading), ry = std::sin(heading);
+  std::optional<RayHit> best;
+  for (const auto& s : walls_) {
+    const double sx = s.b.x - s.a.x, sy = s.b.y - s.a.y;
+    const double denom = rx * sy - ry * sx;
+    if (std::abs(denom) < 1e-12) continue;  // parallel
+    const double qx = s.a.x - o.x, qy = s.a.y - o.y;
+    const double t = (qx * sy - qy * sx) / denom;   // along the ray
+    const double u = (qx * ry - qy * rx) / denom;   // along the segment
+    if (t < 0 || t > max_range || u < 0 || u > 1) continue;
+    if (best && t >= best->distance_mm) continue;
+    const double len = std::hypot(sx, sy);
+    // Angle between the ray and the surface normal.
+    const double cos_to_normal = std::abs(rx * (-sy) + ry * sx) / len;
+    best = RayHit{t, std::acos(std::clamp(cos_to_normal, 0.0, 1.0)), {o.x + t * rx, o.y + t * ry}};
+  }
+  return best;
+}
+
+double World::clearance(Point p) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& s : walls_) best = std::min(best, distance_to_segment(p, s));
+  return best;
+}
+
+}  // namespace tino::sim
