@@ -1,0 +1,196 @@
+#include "frontend/parse.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <filesystem>
+#include <fmt/format.h>
+#include <fstream>
+#include <iostream>
+#include <iterator>
+#include <set>
+#include <sstream>
+
+#include "frontend/expand_families.hpp"
+#include "kb/kb_grammar.hpp"
+#include "kb/syntax_errors.hpp"
+
+namespace tino {
+namespace {
+
+namespace fs = std::filesystem;
+namespace x3 = boost::spirit::x3;
+
+// Runs `parse` with an X3 context made of the skipper and the file's ParseState.
+template <typename Parse>
+void with_parse_context(FileId file, const SourceManager& sources, DiagnosticEngine& diagnostics, Parse parse) {
+  std::string_view text = sources.file(file).text();
+  kb::ParseState state{sources, diagnostics, file, text.data(), text.data() + text.size()};
+  kb::skipper_parser skipper;
+  skipper.state = &state;
+  const kb::skipper_parser& const_skipper = skipper;
+  auto const skipper_context = x3::make_context<x3::skipper_tag>(const_skipper);
+  auto const context = x3::make_context<kb::parse_state_tag>(state, skipper_context);
+  static_assert(std::is_same_v<std::remove_cv_t<decltype(context)>, kb::context_type>);
+  parse(state, context);
+  if (state.unterminated_comment != nullptr) {
+    diagnostics.error("unterminated comment: `/*` without `*/`",
+                      state.loc(state.unterminated_comment, state.unterminated_comment + 2));
+  }
+}
+
+std::vector<ast::Statement> parse_statements(FileId file, const SourceManager& sources,
+                                             DiagnosticEngine& diagnostics) {
+  std::vector<ast::Statement> statements;
+  with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
+    char const* first = state.begin;
+    // Statement lists catch their own syntax errors; nothing escapes here.
+    kb::grammar::knowledge_base.parse(first, state.end, context, x3::unused, statements);
+  });
+  return statements;
+}
+
+struct FileText {
+  std::string text;
+  std::string error;  // empty if read
+};
+
+FileText read_file(const fs::path& path) {
+  std::error_code ec;
+  if (fs::is_directory(path, ec)) return {{}, "it is a directory"};
+  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) return {{}, "it is not a regular file"};
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return {{}, std::strerror(errno)};
+  std::ostringstream out;
+  out << in.rdbuf();
+  if (in.bad()) return {{}, std::strerror(errno)};
+  return {std::move(out).str(), {}};
+}
+
+// Canonical form of a path used to recognise the same file reached twice.
+fs::path identity_of(const fs::path& path) {
+  std::error_code ec;
+  fs::path canonical = fs::weakly_canonical(fs::absolute(path, ec), ec);
+  return ec ? path.lexically_normal() : canonical;
+}
+
+// Reads a file and, in place of each include, the statements of the
+// included file, each file once.
+class KbReader {
+ public:
+  KbReader(SourceManager& sources, DiagnosticEngine& diagnostics, ParseOptions options)
+      : sources_(sources), diagnostics_(diagnostics), options_(options) {}
+
+  void read(FileId file, const fs::path& identity, std::vector<ast::Statement>& out) {
+    read_.insert(identity);
+    chain_.push_back({identity, sources_.file(file).path()});
+    std::vector<ast::Statement> statements =
+        expand_families(parse_statements(file, sources_, diagnostics_), sources_, diagnostics_);
+    for (ast::Statement& statement : statements) {
+      if (auto* include = boost::get<ast::Include>(&statement.get())) {
+        follow(*include, file, out);
+      } else {
+        out.push_back(std::move(statement));
+      }
+    }
+    chain_.pop_back();
+  }
+
+ private:
+  void follow(const ast::Include& include, FileId including, std::vector<ast::Statement>& out) {
+    if (!options_.follow_includes) {
+      diagnostics_.error(fmt::format("`include \"{}\"` is not followed here (includes are disabled)", include.path),
+                         include.loc);
+      return;
+    }
+    fs::path written(include.path);
+    fs::path target = written.is_absolute() ? written : fs::path(sources_.file(including).path()).parent_path() / written;
+    target = target.lexically_normal();
+    fs::path identity = identity_of(target);
+
+    auto in_chain = std::find_if(chain_.begin(), chain_.end(), [&](const auto& link) { return link.identity == identity; });
+    if (in_chain != chain_.end()) {
+      std::string chain;
+      for (auto link = in_chain; link != chain_.end(); ++link) chain += fmt::format("`{}` → ", link->display);
+      chain += fmt::format("`{}`", in_chain->display);
+      Diagnostic& d = diagnostics_.error(fmt::format("`{}` includes itself", in_chain->display), include.loc);
+      d.notes.push_back({"note: the include chain is " + chain, std::nullopt});
+      return;
+    }
+    if (read_.contains(identity)) return;  // already read on another path: once is enough
+
+    FileText file = read_file(target);
+    if (!file.error.empty()) {
+      diagnostics_.error(fmt::format("cannot open included file `{}`: {}", include.path, file.error), include.loc);
+      return;
+    }
+    FileId id = sources_.add(target.string(), std::move(file.text));
+    read(id, identity, out);
+  }
+
+  struct Link {
+    fs::path identity;
+    std::string display;
+  };
+  SourceManager& sources_;
+  DiagnosticEngine& diagnostics_;
+  ParseOptions options_;
+  std::set<fs::path> read_;
+  std::vector<Link> chain_;
+};
+
+}  // namespace
+
+ast::KnowledgeBase parse_kb_file(const std::string& path, SourceManager& sources, DiagnosticEngine& diagnostics) {
+  if (path == "-") {
+    std::string text{std::istreambuf_iterator<char>(std::cin), std::istreambuf_iterator<char>()};
+    return parse_kb_text("<stdin>", std::move(text), sources, diagnostics);
+  }
+  FileText file = read_file(path);
+  if (!file.error.empty()) {
+    diagnostics.error(fmt::format("cannot open `{}`: {}", path, file.error));
+    return {};
+  }
+  return parse_kb_text(path, std::move(file.text), sources, diagnostics);
+}
+
+ast::KnowledgeBase parse_kb_text(std::string display_path, std::string text, SourceManager& sources,
+                                 DiagnosticEngine& diagnostics) {
+  return parse_kb_text(std::move(display_path), std::move(text), sources, diagnostics, ParseOptions{});
+}
+
+ast::KnowledgeBase parse_kb_text(std::string display_path, std::string text, SourceManager& sources,
+                                 DiagnosticEngine& diagnostics, const ParseOptions& options) {
+  fs::path identity = identity_of(display_path);
+  FileId file = sources.add(std::move(display_path), std::move(text));
+  ast::KnowledgeBase kb;
+  KbReader(sources, diagnostics, options).read(file, identity, kb.statements);
+  return kb;
+}
+
+std::optional<ast::Conjunction> parse_concept_text(std::string origin, std::string text, SourceManager& sources,
+                                                   DiagnosticEngine& diagnostics) {
+  FileId file = sources.add(std::move(origin), std::move(text));
+  std::optional<ast::Conjunction> result;
+  with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
+    char const* first = state.begin;
+    ast::Conjunction conjunction;
+    try {
+      bool parsed = kb::grammar::concept_expression.parse(first, state.end, context, x3::unused, conjunction);
+      if (!parsed) {
+        kb::report_expected(state, first, "a concept expression");
+        return;
+      }
+      x3::skip_over(first, state.end, context);
+      if (first != state.end) {
+        kb::report_expected(state, first, "!unexpected `{next}` after the concept expression");
+        return;
+      }
+      result = std::move(conjunction);
+    } catch (const x3::expectation_failure<char const*>& failure) {
+      kb::report_expected(state, failure.where(), failure.which());
+    }
+  });
+  return result;
+}
+
+}  // namespace tino

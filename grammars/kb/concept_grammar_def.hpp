@@ -1,0 +1,73 @@
+#pragma once
+// Concept expressions: a conjunction of terms (⊤, names, ∀R.C, ∃R.{a},
+// ∃ₖ R, notₖ S, parenthesized conjunctions). ∀R.C binds tighter than ⊓:
+// its filler is one term, so `∀R.A ⊓ B` is `(∀R.A) ⊓ B`. Parenthesized
+// conjunctions are flattened into the enclosing one, so after parsing a
+// Term never holds a Conjunction.
+
+#include "kb/tokens_def.hpp"
+
+namespace tino::kb::grammar {
+
+struct term_id;
+struct terms_id;
+struct top_id;
+struct fills_id;
+struct kappa_id;
+struct notknown_id;
+struct all_id;
+struct filler_id;
+struct parenthesized_id;
+
+x3::rule<term_id, ast::Term> const term = "a concept expression after `{prev}`";
+x3::rule<terms_id, std::vector<ast::Term>> const terms = "a concept expression after `{prev}`";
+x3::rule<top_id, ast::Top> const top = "`⊤`";
+x3::rule<fills_id, ast::Fills> const fills = "`∃R.{a}`";
+x3::rule<kappa_id, ast::Kappa> const kappa = "`∃ₖ R`";
+x3::rule<notknown_id, ast::NotKnown> const notknown = "`notₖ S`";
+x3::rule<all_id, ast::All> const all = "`∀R.C`";
+x3::rule<filler_id, ast::Conjunction> const filler = "a concept expression after `.`";
+x3::rule<parenthesized_id, ast::Conjunction> const parenthesized = "`(`";
+
+auto const role_after = named<ast::RoleRef>("a role name after `{prev}`", role_ref);
+auto const dot_after_role = named("`.` after the role name", lit('.'));
+
+auto const flatten_terms = [](auto& context) {
+  std::vector<ast::Term>& out = _val(context).terms;
+  for (ast::Term& t : _attr(context)) {
+    if (auto* inner = boost::get<x3::forward_ast<ast::Conjunction>>(&t.get())) {
+      for (ast::Term& u : inner->get().terms) out.push_back(std::move(u));
+    } else {
+      out.push_back(std::move(t));
+    }
+  }
+};
+auto const wrap_filler = [](auto& context) {
+  ast::Term& t = _attr(context);
+  if (auto* inner = boost::get<x3::forward_ast<ast::Conjunction>>(&t.get())) {
+    _val(context).terms = std::move(inner->get().terms);
+  } else {
+    _val(context).terms.push_back(std::move(t));
+  }
+};
+auto const set_kappa_action = [](auto& context) { _val(context).action = std::move(_attr(context)); };
+auto const set_proposition = [](auto& context) { _val(context).proposition = std::move(_attr(context)); };
+
+auto const concept_expression_def = locate[terms[flatten_terms]];
+auto const terms_def = term >> *(and_op > term);
+auto const term_def = nesting_guard[top | kappa | notknown | all | fills | parenthesized | concept_name];
+auto const top_def = locate[top_op];
+auto const fills_def = locate[fills_op > role_after > dot_after_role >
+                              named("`{` before the individual name", lit('{')) >
+                              named<ast::Identifier>("an individual name after `{`", identifier) >
+                              named("`}` after the individual name", lit('}'))];
+auto const kappa_def = locate[(kappa_op > role_after)[set_kappa_action]];
+auto const notknown_def =
+    locate[(notknown_op > named<ast::Identifier>("a sensed proposition after `{prev}`", identifier))[set_proposition]];
+auto const all_def = locate[all_op > role_after > dot_after_role > filler];
+auto const filler_def = locate[term[wrap_filler]];
+auto const parenthesized_def = lit('(') > concept_expression > named("`)` closing the parenthesis", lit(')'));
+
+BOOST_SPIRIT_DEFINE(concept_expression, terms, term, top, fills, kappa, notknown, all, filler, parenthesized)
+
+}  // namespace tino::kb::grammar
