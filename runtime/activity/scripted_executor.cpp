@@ -1,0 +1,185 @@
+#include "activity/scripted_executor.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+#include <utility>
+
+#include <fmt/format.h>
+
+namespace tino::activity {
+
+namespace {
+
+template <class Map>
+const typename Map::mapped_type* lookup(const Map& map, const BehaviorRequest& request) {
+  if (!request.action.empty())
+    if (auto found = map.find(request.action); found != map.end()) return &found->second;
+  if (auto found = map.find(request.behavior.name); found != map.end()) return &found->second;
+  return nullptr;
+}
+
+std::uint64_t cycles_for(std::chrono::milliseconds limit) {
+  auto cycles = (limit.count() + cycle_time.count() - 1) / cycle_time.count();
+  return static_cast<std::uint64_t>(std::max<long long>(cycles, 1));
+}
+
+}  // namespace
+
+std::string describe(const TraceEntry& entry) {
+  std::string text = entry.action.empty() ? describe(entry.behavior)
+                                          : fmt::format("{} [{}]", entry.action, describe(entry.behavior));
+  if (entry.proposition && entry.outcome == Outcome::succeeded)
+    text += fmt::format(" {}={}", *entry.proposition, entry.sensed);
+  if (entry.noblock) text += " noblock";
+  if (entry.outcome != Outcome::succeeded) text += fmt::format(" ({})", to_string(entry.outcome));
+  return text;
+}
+
+std::vector<std::string> RunResult::started() const {
+  std::vector<std::string> names;
+  names.reserve(trace.size());
+  for (const auto& entry : trace) names.push_back(entry.action.empty() ? describe(entry.behavior) : entry.action);
+  return names;
+}
+
+ScriptedExecutor::ScriptedExecutor(Script script) : script_(std::move(script)) {}
+
+ScriptedExecutor::~ScriptedExecutor() {
+  // Their frames cancel their requests with this executor: destroy them while it is whole.
+  to_begin_.clear();
+  background_.clear();
+}
+
+RunResult ScriptedExecutor::run(Activity activity) {
+  if (running_) throw std::logic_error("ScriptedExecutor::run is not reentrant");
+  running_ = true;
+  cycle_ = 0;
+  trace_.clear();
+  background_error_ = nullptr;
+
+  RunResult result;
+  std::exception_ptr error;
+  {
+    Activity root = std::move(activity);
+    root.begin(*this);
+    begin_adopted();
+    while (!root.finished() && cycle_ < script_.max_cycles) {
+      if (pending_.empty()) {
+        background_.clear();
+        running_ = false;
+        throw std::logic_error(
+            "the activity waits for something the executor does not know (only start, sense and fail "
+            "may be awaited in an activity)");
+      }
+      ++cycle_;
+      complete_due();
+      begin_adopted();
+      reap_background();
+    }
+    result.outcome = root.outcome();
+    error = root.error();
+    // Destroying the root and the background activities cancels what they still wait for.
+  }
+  to_begin_.clear();
+  background_.clear();
+  for (const auto& left : pending_) {  // noblock behaviors nobody waits for
+    trace_[left.trace_index].outcome = Outcome::stopped;
+    trace_[left.trace_index].ended = cycle_;
+  }
+  pending_.clear();
+
+  result.trace = std::move(trace_);
+  trace_.clear();
+  result.cycles = cycle_;
+  for (const auto& entry : result.trace) result.cost += entry.cost;
+  running_ = false;
+  if (error) std::rethrow_exception(error);
+  if (background_error_) std::rethrow_exception(std::exchange(background_error_, nullptr));
+  return result;
+}
+
+RequestId ScriptedExecutor::submit(BehaviorRequest request, Completion* completion) {
+  Pending pending;
+  pending.id = next_id_++;
+  pending.completion = completion;
+
+  std::uint64_t duration = script_.default_duration;
+  if (auto scripted = lookup(script_.durations, request)) duration = *scripted;
+  pending.result.outcome = Outcome::succeeded;
+  if (auto scripted = lookup(script_.outcomes, request)) pending.result.outcome = *scripted;
+  if (request.timeout && duration > cycles_for(*request.timeout)) {
+    duration = cycles_for(*request.timeout);
+    pending.result.outcome = Outcome::timed_out;
+  }
+  if (request.proposition && pending.result.outcome == Outcome::succeeded) {
+    auto value = script_.world.find(*request.proposition);
+    if (value == script_.world.end()) {
+      pending.result.outcome = Outcome::failed;
+      pending.result.error = std::make_exception_ptr(std::out_of_range(fmt::format(
+          "the scripted world does not say whether `{}` holds (sensed by {})", *request.proposition,
+          request.action.empty() ? describe(request.behavior) : request.action)));
+    } else {
+      pending.result.sensed = value->second;
+    }
+  }
+  pending.due = cycle_ + duration;
+
+  TraceEntry entry;
+  entry.action = std::move(request.action);
+  entry.behavior = std::move(request.behavior);
+  entry.proposition = std::move(request.proposition);
+  entry.noblock = request.noblock;
+  entry.started = cycle_;
+  entry.cost = request.cost;
+  pending.trace_index = trace_.size();
+  trace_.push_back(std::move(entry));
+  pending_.push_back(std::move(pending));
+  return pending_.back().id;
+}
+
+void ScriptedExecutor::cancel(RequestId id) noexcept {
+  auto found = std::find_if(pending_.begin(), pending_.end(), [id](const Pending& p) { return p.id == id; });
+  if (found == pending_.end()) return;
+  trace_[found->trace_index].outcome = Outcome::stopped;
+  trace_[found->trace_index].ended = cycle_;
+  pending_.erase(found);
+}
+
+void ScriptedExecutor::adopt(Activity activity) { to_begin_.push_back(std::move(activity)); }
+
+void ScriptedExecutor::complete_due() {
+  // Finishing one request may submit or cancel others: look again each time.
+  for (;;) {
+    auto due = std::find_if(pending_.begin(), pending_.end(), [this](const Pending& p) { return p.due <= cycle_; });
+    if (due == pending_.end()) return;
+    Pending done = std::move(*due);
+    pending_.erase(due);
+    auto& entry = trace_[done.trace_index];
+    entry.outcome = done.result.outcome;
+    entry.sensed = done.result.sensed;
+    entry.ended = cycle_;
+    if (done.completion) done.completion->finish(std::move(done.result));
+  }
+}
+
+void ScriptedExecutor::begin_adopted() {
+  while (!to_begin_.empty()) {
+    Activity next = std::move(to_begin_.front());
+    to_begin_.erase(to_begin_.begin());
+    background_.push_back(std::move(next));
+    background_.back().begin(*this);  // may adopt more: the loop picks them up
+  }
+}
+
+void ScriptedExecutor::reap_background() {
+  for (auto it = background_.begin(); it != background_.end();) {
+    if (!it->finished()) {
+      ++it;
+      continue;
+    }
+    if (auto error = it->error(); error && !background_error_) background_error_ = error;
+    it = background_.erase(it);
+  }
+}
+
+}  // namespace tino::activity

@@ -1,0 +1,100 @@
+#pragma once
+// An executor over a scripted world, for tests, validation and dry runs: every
+// sensing behavior reports the world's value of its proposition, every other
+// behavior succeeds (unless the script says otherwise) after a number of
+// 100 ms cycles (1 unless the script says otherwise). It records what was
+// started, in order, with how it ended and what it cost.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "activity/activity.hpp"
+#include "activity/executor.hpp"
+
+namespace tino::activity {
+
+inline constexpr std::chrono::milliseconds cycle_time{100};  // Colbert's basic cycle
+
+struct Script {
+  // Sensed proposition -> truth value (the shape of a plan::World). Sensing a
+  // proposition the world does not mention is an error in the activity.
+  std::map<std::string, bool> world{};
+  // Behaviors that do not succeed, by KB action name or else by behavior name.
+  std::map<std::string, Outcome, std::less<>> outcomes{};
+  // Cycles a behavior takes, by KB action name or else by behavior name.
+  std::map<std::string, std::uint32_t, std::less<>> durations{};
+  std::uint32_t default_duration = 1;
+  // The run stops (Outcome::stopped) after this many cycles: bounds loops
+  // such as PATROL's `while (1)`.
+  std::uint64_t max_cycles = 100000;
+};
+
+struct TraceEntry {
+  std::string action;  // KB action name; empty for a plain behavior
+  Behavior behavior;
+  std::optional<std::string> proposition;  // for a sensing behavior
+  bool sensed = false;                     // its value, when it succeeded
+  Outcome outcome = Outcome::stopped;      // stopped: still running when cancelled or at the end
+  bool noblock = false;
+  std::uint64_t started = 0;  // cycle
+  std::uint64_t ended = 0;
+  double cost = 0;
+};
+
+// "SenseOpenDoor4 [SenseDoor(Door4)] OpenDoor4=false" and the like.
+std::string describe(const TraceEntry& entry);
+
+struct RunResult {
+  Outcome outcome = Outcome::stopped;
+  std::vector<TraceEntry> trace;  // in the order the behaviors were started
+  double cost = 0;                // summed over every behavior started
+  std::uint64_t cycles = 0;
+
+  // The KB action names (or behavior descriptions) started, in order.
+  std::vector<std::string> started() const;
+};
+
+class ScriptedExecutor final : public Executor {
+ public:
+  explicit ScriptedExecutor(Script script);
+  ~ScriptedExecutor() override;
+  ScriptedExecutor(const ScriptedExecutor&) = delete;
+  ScriptedExecutor& operator=(const ScriptedExecutor&) = delete;
+
+  // Runs the activity (and any it starts with noblock) until it ends or the
+  // cycle budget is spent. An exception that ended it is rethrown here, after
+  // everything has been cleaned up.
+  RunResult run(Activity activity);
+
+  RequestId submit(BehaviorRequest request, Completion* completion) override;
+  void cancel(RequestId id) noexcept override;
+  void adopt(Activity activity) override;
+
+ private:
+  struct Pending {
+    RequestId id = 0;
+    Completion* completion = nullptr;  // not owned; null for noblock
+    std::uint64_t due = 0;
+    BehaviorResult result;
+    std::size_t trace_index = 0;
+  };
+
+  void complete_due();
+  void begin_adopted();
+  void reap_background();
+
+  Script script_;
+  std::uint64_t cycle_ = 0;
+  RequestId next_id_ = 1;
+  bool running_ = false;
+  std::vector<TraceEntry> trace_;
+  std::vector<Pending> pending_;
+  std::vector<Activity> to_begin_;
+  std::vector<Activity> background_;
+  std::exception_ptr background_error_;
+};
+
+}  // namespace tino::activity

@@ -1,0 +1,1 @@
+tino_add_test(tino_activity_tests SOURCES main.cpp activity_test.cpp registry_test.cpp LIBS tino_activity LABELS activity)
