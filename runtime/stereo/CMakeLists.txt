@@ -5,10 +5,15 @@ add_library(tino_stereo
   lens.cpp
   hough.cpp
   plumb_line.cpp
+  external_calibration.cpp
   triangulation.cpp
   calibration_file.cpp
   frame_source.cpp
   range_sensor.cpp
+  synthetic_scene.cpp
+  sense_door.cpp
+  sense_light.cpp
+  sense_corridor.cpp
 )
 target_include_directories(tino_stereo PUBLIC ${PROJECT_SOURCE_DIR}/runtime ${OpenCV_INCLUDE_DIRS})
 # calib3d holds cv::StereoBM; videoio the V4L2 frame source.

@@ -69,7 +69,9 @@ RemapTables make_remap_tables(const LensParams& lens_in, cv::Size size, ImageAli
     for (int col = 0; col < size.width; ++col) {
       // Output pixel -> undo the alignment -> pinhole coordinate -> distorted source pixel.
       const double ax = col - cx, ay = r - cy - align.delta_ty;
-      const cv::Point2d pinhole{cx + c * ax + s * ay, cy - s * ax + c * ay};
+      // The output puts the optical centre (Ox, Oy) in the middle of the image,
+      // so that both rectified images share one principal point.
+      const cv::Point2d pinhole{lens.ox + c * ax + s * ay, lens.oy - s * ax + c * ay};
       const cv::Point2d src = distort_point(lens, pinhole);
       t.map_x.at<float>(r, col) = static_cast<float>(src.x);
       t.map_y.at<float>(r, col) = static_cast<float>(src.y);

@@ -40,7 +40,8 @@ struct ImageAlignment {
   double psi = 0.0;
 };
 
-/// Maps for cv::remap producing the undistorted (and aligned) image of the same size.
+/// Maps for cv::remap producing the undistorted (and aligned) image of the same
+/// size, with the optical centre moved to the middle of the image ((w-1)/2, (h-1)/2).
 struct RemapTables {
   cv::Mat map_x, map_y;  ///< CV_32F
   cv::Mat apply(const cv::Mat& image) const;

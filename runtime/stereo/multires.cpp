@@ -63,9 +63,12 @@ cv::Mat expand(const cv::Mat& map, int factor, int full_width) {
   return out;
 }
 
-cv::Mat shrink_width(const cv::Mat& img, int factor) {
+// Halves the width by averaging column pairs (bilinear at an exact factor of 2
+// samples midway between two columns, which is that average, on OpenCV's fast
+// path; INTER_AREA with a 1-D factor takes a much slower generic one).
+cv::Mat halve_width(const cv::Mat& img) {
   cv::Mat out;
-  cv::resize(img, out, cv::Size(img.cols / factor, img.rows), 0, 0, cv::INTER_AREA);
+  cv::resize(img, out, cv::Size(img.cols / 2, img.rows), 0, 0, cv::INTER_LINEAR);
   return out;
 }
 
@@ -138,10 +141,13 @@ MultiresResult MultiresStereo::compute(const cv::Mat& left_in, const cv::Mat& ri
   }
 
   MultiresResult result;
+  cv::Mat l = left, r = right;
   for (int level = 0; level < 3; ++level) {
     const int factor = 1 << level;
-    const cv::Mat l = level == 0 ? left : shrink_width(left, factor);
-    const cv::Mat r = level == 0 ? right : shrink_width(right, factor);
+    if (level > 0) {
+      l = halve_width(l);
+      r = halve_width(r);
+    }
     const cv::Mat d = match_stereo_bm(l, r, params_.levels[level], params_);
     result.level_maps[level] = level == 0 ? d : expand(d, factor, left.cols);
     result.level_lines[level] = sample_line(result.level_maps[level], params_.line_rows);

@@ -91,7 +91,8 @@ cv::Mat render_view(const SyntheticScene& scene, const SyntheticCamera& cam, con
         for (int sx = 0; sx < kSub; ++sx) {
           const cv::Point2d distorted{col - 0.25 + 0.5 * sx, r - 0.25 + 0.5 * sy};
           const cv::Point2d p = undistort_point(lens, distorted);
-          sum += shade(scene, cam, pose, (p.x - cam.cx()) / cam.focal_px, (p.y - cam.cy()) / cam.focal_px);
+          // The lens centre is the principal point (the thesis's (Ox, Oy)).
+          sum += shade(scene, cam, pose, (p.x - lens.ox) / cam.focal_px, (p.y - lens.oy) / cam.focal_px);
         }
       const double v = cam.brightness * sum / (kSub * kSub) + rng.gaussian(cam.noise_sigma);
       img.at<uchar>(r, col) = cv::saturate_cast<uchar>(v);
@@ -125,6 +126,8 @@ cv::Mat render_line_chart(const SyntheticCamera& cam, const LensParams& lens_in,
   cv::Mat img(cam.height, cam.width, CV_8U);
   const double ca = std::cos(angle), sa = std::sin(angle);
   constexpr int kSub = 3;
+  // Lines an eighth of the spacing wide: their two edges stay apart after downscaling.
+  const double half_width = std::max(1.5, spacing / 16.0);
   for (int r = 0; r < cam.height; ++r)
     for (int col = 0; col < cam.width; ++col) {
       double dark = 0.0;
@@ -132,11 +135,11 @@ cv::Mat render_line_chart(const SyntheticCamera& cam, const LensParams& lens_in,
         for (int sx = 0; sx < kSub; ++sx) {
           const cv::Point2d d{col + (sx - 1) / 3.0, r + (sy - 1) / 3.0};
           const cv::Point2d p = undistort_point(lens, d);
-          const double u = (p.x - cam.cx()) * ca + (p.y - cam.cy()) * sa;
-          const double v = -(p.x - cam.cx()) * sa + (p.y - cam.cy()) * ca;
+          const double u = (p.x - lens.ox) * ca + (p.y - lens.oy) * sa;
+          const double v = -(p.x - lens.ox) * sa + (p.y - lens.oy) * ca;
           const double fu = std::abs(u / spacing - std::round(u / spacing)) * spacing;
           const double fv = std::abs(v / spacing - std::round(v / spacing)) * spacing;
-          dark += (fu < 1.5 || fv < 1.5) ? 1.0 : 0.0;
+          dark += (fu < half_width || fv < half_width) ? 1.0 : 0.0;
         }
       img.at<uchar>(r, col) = cv::saturate_cast<uchar>(230.0 - 200.0 * dark / (kSub * kSub));
     }

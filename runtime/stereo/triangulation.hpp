@@ -9,7 +9,7 @@ namespace tino::stereo {
 struct StereoGeometry {
   double focal_px = 0.0;     ///< f, in pixels of the full-width image
   double baseline_m = 0.0;   ///< Tx
-  double centre_x = 0.0;     ///< Ox of the left image, full-width pixels
+  double centre_x = 0.0;     ///< principal point column of the rectified images ((w-1)/2 after make_remap_tables)
   double disparity_offset = 0.0;  ///< delta_Tx: disparity of a point at infinity (d' = d - offset)
   double min_disparity = 0.5;     ///< d' below this is "too far to tell", kept invalid
   /// Left camera's optical centre in the robot frame and its pan (0 = looking along x).

@@ -9,3 +9,8 @@ tino_add_test(test_stereo_calibration
   SOURCES test_plumb_line.cpp test_pipeline_units.cpp
   LIBS tino_stereo fmt::fmt opencv_calib3d
   LABELS stereo)
+
+tino_add_test(test_stereo_synthetic
+  SOURCES test_synthetic.cpp test_pipeline_units.cpp
+  LIBS tino_stereo fmt::fmt
+  LABELS stereo)

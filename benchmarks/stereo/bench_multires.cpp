@@ -1,0 +1,151 @@
+// Benchmark of issue 5, section 5 (not a test): on the same 320x120 frames,
+// one thread, one run: the fused three-resolution pipeline against one
+// StereoBM run with four times the finest level's disparity range (the same
+// nearest range). Prints fps of both, their ratio, the accuracy of the fused
+// line against the wide run's line and against the rendered ground truth, and
+// the end-to-end latency of one range line.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fmt/format.h>
+#include <opencv2/core/utility.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
+
+#include "stereo/multires.hpp"
+#include "stereo/range_sensor.hpp"
+#include "stereo/synthetic_scene.hpp"
+
+using namespace tino::stereo;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct Frame {
+  StereoFrame pair;
+  std::vector<double> true_disparity;  // per column, NaN where unknown
+};
+
+std::vector<Frame> make_frames(const SyntheticCamera& cam) {
+  std::vector<Frame> frames;
+  auto add = [&](const SyntheticScene& scene, Pose2D pose) {
+    Frame f{render_stereo(scene, cam, pose), {}};
+    for (int c = 0; c < cam.width; ++c) {
+      const auto z = true_depth(scene, cam, pose, c);
+      f.true_disparity.push_back(z ? cam.baseline_m * cam.focal_px / *z : std::nan(""));
+    }
+    frames.push_back(std::move(f));
+  };
+  // Near and far structure: doorways at 0.5..2.5 m, a corridor seen obliquely.
+  add(doorway_scene(0.6, 0.9, 0.1, true), {});
+  add(doorway_scene(1.2, 0.9, -0.2, false), {});
+  add(doorway_scene(2.5, 1.0, 0.0, true), {});
+  add(corridor_scene(1.8, 0.0, 0.1), {0, 0, 0.5});
+  add(corridor_scene(1.8, 0.0, 0.1), {0, 0, 1.2});
+  add(corridor_scene(2.4, 0.2, -0.3), {0, 0, -0.9});
+  SyntheticScene box;  // a box 0.45 m away in front of a wall at 3 m
+  box.walls.push_back({{3.0, 3.0}, {3.0, -3.0}, 31, 1.0});
+  box.walls.push_back({{0.45, 0.15}, {0.45, -0.25}, 32, 0.9});
+  add(box, {});
+  return frames;
+}
+
+double seconds_since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+}  // namespace
+
+int main() {
+  cv::setNumThreads(1);
+  const SyntheticCamera cam;  // 320x120, f = 240 px, Tx = 9 cm
+  const auto frames = make_frames(cam);
+  const MultiresParams params;  // 16/16/16 and thresholds 30/15
+  const MultiresStereo multires(params);
+  const LevelParams wide{params.largest_disparity(), params.levels[0].block_size};
+  MultiresParams band = params;
+  band.band_rows = 24;  // only the horizontal portion the line is sampled from (section 7.4)
+  const MultiresStereo multires_band(band);
+
+  // Accuracy, on every frame once.
+  long both = 0, agree = 0, fused_valid = 0, wide_valid = 0, truth_cols = 0;
+  double fused_err = 0, wide_err = 0;
+  long fused_truth = 0, wide_truth = 0, fused_bad = 0, wide_bad = 0;
+  for (const auto& f : frames) {
+    const auto fused = multires.compute(f.pair.left, f.pair.right).fused_line;
+    const auto single = sample_line(match_stereo_bm(f.pair.left, f.pair.right, wide, params), params.line_rows);
+    for (int c = 0; c < cam.width; ++c) {
+      const float a = fused.disparity[c], b = single.disparity[c];
+      fused_valid += is_valid(a);
+      wide_valid += is_valid(b);
+      if (is_valid(a) && is_valid(b)) {
+        ++both;
+        agree += std::abs(a - b) <= 1.0f;
+      }
+      const double t = f.true_disparity[c];
+      if (std::isnan(t)) continue;
+      ++truth_cols;
+      if (is_valid(a)) { ++fused_truth; fused_err += std::abs(a - t); fused_bad += std::abs(a - t) > 1.0; }
+      if (is_valid(b)) { ++wide_truth; wide_err += std::abs(b - t); wide_bad += std::abs(b - t) > 1.0; }
+    }
+  }
+
+  // Throughput, interleaved so that machine noise hits both alike.
+  const int rounds = 60;
+  double t_multi = 0, t_wide = 0, t_band = 0;
+  for (int r = 0; r < rounds; ++r)
+    for (const auto& f : frames) {
+      auto t0 = Clock::now();
+      auto m = multires.compute(f.pair.left, f.pair.right);
+      t_multi += seconds_since(t0);
+      t0 = Clock::now();
+      auto w = match_stereo_bm(f.pair.left, f.pair.right, wide, params);
+      auto wl = sample_line(w, params.line_rows);
+      t_wide += seconds_since(t0);
+      t0 = Clock::now();
+      auto b = multires_band.compute(f.pair.left, f.pair.right);
+      t_band += seconds_since(t0);
+      if (m.fused_line.disparity.empty() || wl.disparity.empty() || b.fused_line.disparity.empty()) return 1;
+    }
+  const double n = static_cast<double>(rounds * frames.size());
+  const double fps_multi = n / t_multi, fps_wide = n / t_wide, fps_band = n / t_band;
+
+  // End-to-end latency of one range line: rectification, matching, fusion, triangulation.
+  StereoCalibration calib;
+  calib.left = {0.08, 160.0, 60.0, 320, 120};
+  calib.right = {0.08, 160.0, 60.0, 320, 120};
+  calib.geometry.focal_px = cam.focal_px;
+  calib.geometry.baseline_m = cam.baseline_m;
+  calib.geometry.centre_x = cam.cx();
+  const StereoRangeSensor sensor(calib);
+  std::vector<double> latencies;
+  for (int r = 0; r < rounds; ++r)
+    for (const auto& f : frames) {
+      const auto t0 = Clock::now();
+      const auto reading = sensor.process(f.pair);
+      latencies.push_back(seconds_since(t0));
+      if (reading.range.samples.empty()) return 1;
+    }
+  std::sort(latencies.begin(), latencies.end());
+
+  fmt::print("stereo benchmark: {} rendered 320x120 frames x {} rounds, 1 thread (cv::setNumThreads(1))\n",
+             frames.size(), rounds);
+  fmt::print("  fused 3 levels {}/{}/{} (320/160/80 wide): {:8.1f} fps\n", params.levels[0].num_disparities,
+             params.levels[1].num_disparities, params.levels[2].num_disparities, fps_multi);
+  fmt::print("  single StereoBM, {} disparities:        {:8.1f} fps\n", wide.num_disparities, fps_wide);
+  fmt::print("  ratio fused / single:                   {:8.2f} (thesis arithmetic: 4 / (7/4) = 2.29; target >= 2)\n",
+             fps_multi / fps_wide);
+  fmt::print("  fused, {}-row band only:                {:8.1f} fps (ratio to single full frame {:.2f})\n",
+             band.band_rows, fps_band, fps_band / fps_wide);
+  fmt::print("  line density: fused {:.1f}% of columns, single {:.1f}%; where both valid, |fused - single| <= 1 px: "
+             "{:.1f}%\n",
+             100.0 * fused_valid / (frames.size() * cam.width), 100.0 * wide_valid / (frames.size() * cam.width),
+             100.0 * agree / std::max(1L, both));
+  fmt::print("  against rendered truth ({} columns): fused mean |error| {:.2f} px, >1 px {:.1f}%, valid {:.1f}%; "
+             "single {:.2f} px, >1 px {:.1f}%, valid {:.1f}%\n",
+             truth_cols, fused_err / std::max(1L, fused_truth), 100.0 * fused_bad / std::max(1L, fused_truth),
+             100.0 * fused_truth / truth_cols, wide_err / std::max(1L, wide_truth),
+             100.0 * wide_bad / std::max(1L, wide_truth), 100.0 * wide_truth / truth_cols);
+  fmt::print("  end-to-end latency of one range line (undistort + 3 levels + fusion + triangulation): "
+             "median {:.2f} ms, 95th pct {:.2f} ms\n",
+             1000 * latencies[latencies.size() / 2], 1000 * latencies[latencies.size() * 95 / 100]);
+  return 0;
+}
