@@ -180,12 +180,13 @@ void report_expected(ParseState& state, char const* where, std::string_view whic
     return;
   }
   std::string message = "expected " + expected;
-  if (expected.starts_with("`;`")) {
-    // Like Clang: a missing `;` is shown right after the token it should follow.
+  if (expected.starts_with("`;`") || expected.starts_with("`\"`")) {
+    // Like Clang: a missing `;` (or closing quote) is shown right after the
+    // token it should follow, not at the start of the next line.
     state.diagnostics.error(std::move(message), state.loc(previous_end, previous_end));
     return;
   }
-  if (is_reserved_word(next_token) && expected.find("name") != std::string::npos) {
+  if (is_reserved_word(next_token) && (expected.starts_with("a ") || expected.starts_with("an "))) {
     message += fmt::format(", but `{}` is a reserved word", next_token);
   }
   state.diagnostics.error(std::move(message), state.loc(next, next + next_token.size()));
