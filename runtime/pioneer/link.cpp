@@ -1,5 +1,7 @@
 #include "pioneer/link.hpp"
 
+#include <termios.h>
+
 #include <csignal>
 #include <cmath>
 #include <condition_variable>
@@ -184,6 +186,9 @@ struct Link::Impl {
       if (!ec) port.set_option(asio::serial_port_base::stop_bits(asio::serial_port_base::stop_bits::one), ec);
       if (!ec) port.set_option(asio::serial_port_base::flow_control(asio::serial_port_base::flow_control::none), ec);
       if (ec) return fail(fmt::format("cannot configure {}: {}", serial->device, ec.message()));
+      // Whatever waits in the line's buffers belongs to an earlier client (a
+      // sync answer it never read would pass for ours).
+      ::tcflush(port.native_handle(), TCIOFLUSH);
       attach(std::make_shared<AsioByteStream<asio::serial_port>>(std::move(port)));
       return;
     }

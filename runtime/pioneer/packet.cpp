@@ -70,6 +70,7 @@ std::vector<Packet> PacketDecoder::feed(std::span<const std::uint8_t> bytes) {
       start = buffer_.size();  // no partial header at the end either
     if (start > pos) {
       counters_.garbage_bytes += start - pos;
+      ++counters_.garbage_runs;
       fault(FaultKind::garbage, fmt::format("skipped {} byte(s) before a header", start - pos));
     }
     pos = start;

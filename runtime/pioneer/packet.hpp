@@ -37,10 +37,11 @@ struct FaultCounters {
   std::uint64_t truncated = 0;      // a header inside a failed packet: its tail was lost
   std::uint64_t bad_length = 0;     // N outside 3..197
   std::uint64_t garbage_bytes = 0;  // bytes skipped while looking for FA FB
+  std::uint64_t garbage_runs = 0;   // ...in this many separate runs
   std::uint64_t unknown_id = 0;     // counted by the packet's consumer, kept here for one report
   std::uint64_t malformed = 0;      // right framing, wrong content (consumer-side)
   std::uint64_t total_faults() const {
-    return bad_checksum + truncated + bad_length + unknown_id + malformed + (garbage_bytes ? 1 : 0);
+    return bad_checksum + truncated + bad_length + unknown_id + malformed + garbage_runs;
   }
 };
 
