@@ -1,0 +1,41 @@
+# The surveillance examples of the thesis's section 8.2 (PATROL, LIGHTS_PATROL),
+# written by hand over the plans tinoc generates into generated/surveillance/.
+# Built only when that folder exists; until then (and as well), the same code
+# is built and tested against a fixture emitted from the thesis's plans built
+# by hand (tests/generated), so that it cannot rot.
+find_package(CLI11 REQUIRED)
+
+# tino_add_patrol(<suffix> <folder with surveillance_activities.{hpp,cpp}>)
+function(tino_add_patrol suffix folder)
+  add_library(tino_patrol${suffix} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/patrol/patrol.cpp
+                                          ${folder}/surveillance_activities.cpp)
+  target_include_directories(tino_patrol${suffix} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${folder})
+  target_compile_options(tino_patrol${suffix} PRIVATE -Wall -Wextra -Werror)
+  target_link_libraries(tino_patrol${suffix} PUBLIC tino_activity PRIVATE fmt::fmt)
+  if(BUILD_TESTING)
+    tino_add_test(tino_patrol${suffix}_tests
+      SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/patrol/test_main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/patrol/patrol_test.cpp
+      LIBS tino_patrol${suffix} fmt::fmt
+      LABELS examples)
+  endif()
+endfunction()
+
+set(surveillance ${PROJECT_SOURCE_DIR}/generated/surveillance)
+if(EXISTS ${surveillance}/surveillance_activities.cpp)
+  tino_add_patrol("" ${surveillance})
+  add_executable(tino-patrol patrol/run_patrol.cpp)
+  target_link_libraries(tino-patrol PRIVATE tino_patrol CLI11::CLI11 fmt::fmt)
+endif()
+
+if(BUILD_TESTING AND TARGET tino_emit_thesis_fixture)
+  set(fixture_root ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
+  set(folder ${fixture_root}/surveillance)
+  add_custom_command(
+    OUTPUT ${folder}/surveillance_activities.hpp ${folder}/surveillance_activities.cpp ${folder}/surveillance_plans.json
+    COMMAND tino_emit_thesis_fixture ${fixture_root} surveillance
+    DEPENDS tino_emit_thesis_fixture
+    COMMENT "Emitting the thesis fixture surveillance for the examples")
+  tino_add_patrol(_fixture ${folder})
+  add_executable(tino-patrol-fixture patrol/run_patrol.cpp)
+  target_link_libraries(tino-patrol-fixture PRIVATE tino_patrol_fixture CLI11::CLI11 fmt::fmt)
+endif()
