@@ -8,3 +8,6 @@ target_link_libraries(tino_pioneer_protocol PUBLIC fmt::fmt Boost::headers Threa
 add_library(tino_pioneer endpoint.cpp robot_state.cpp link.cpp)
 target_include_directories(tino_pioneer PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(tino_pioneer PUBLIC tino_pioneer_protocol)
+
+# libFuzzer (clang, -DTINO_FUZZ=ON): the client side's decoding of a robot line.
+tino_add_fuzzer(fuzz_pioneer_client_decoder SOURCES fuzz_client_decoder.cpp LIBS tino_pioneer)

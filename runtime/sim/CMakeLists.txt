@@ -8,3 +8,6 @@ target_link_libraries(tino_sim_core PUBLIC tino_pioneer_protocol tino_map Thread
 
 add_executable(tino-sim main.cpp)
 target_link_libraries(tino-sim PRIVATE tino_sim_core CLI11::CLI11)
+
+# libFuzzer (clang, -DTINO_FUZZ=ON): the simulator's decoding of client commands.
+tino_add_fuzzer(fuzz_pioneer_server_decoder SOURCES fuzz_server_decoder.cpp LIBS tino_sim_core)

@@ -29,7 +29,9 @@ void Recorder::record(const TraceSample& s) {
 void Recorder::note_door_change(double t_s, const DoorSetting& setting) { changes_.push_back({t_s, setting}); }
 
 std::string render_svg(const World& world, const Recorder& recorder, double robot_radius_mm) {
-  auto [lo, hi] = world.map().bounds();
+  // Plain variables, not a structured binding: clang 14 cannot capture those.
+  const auto box = world.map().bounds();
+  map::Point lo = box.first, hi = box.second;
   for (const auto& s : recorder.samples()) {
     lo = {std::min(lo.x, s.truth.x_mm), std::min(lo.y, s.truth.y_mm)};
     hi = {std::max(hi.x, s.truth.x_mm), std::max(hi.y, s.truth.y_mm)};

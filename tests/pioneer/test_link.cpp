@@ -192,7 +192,9 @@ TEST_CASE("link loss: the simulator falls silent, the link reports it in time an
 }
 
 TEST_CASE("fault injection: corrupted, dropped, duplicated and truncated bytes between link and sim") {
-  auto sim = start_sim(SimSetup{.speed = 5});
+  SimSetup setup;
+  setup.speed = 5;
+  auto sim = start_sim(setup);
   FaultProxy proxy(static_cast<unsigned short>(sim->port()), 0.06, 42, 20);
   pioneer::Link link(link_options("tcp:127.0.0.1:" + std::to_string(proxy.port())));
   std::mutex mutex;

@@ -24,11 +24,21 @@ std::vector<std::uint8_t> bytes_of(std::initializer_list<pioneer::Packet> packet
   }
   return out;
 }
+SimulationOptions named(std::string name) {
+  SimulationOptions o;
+  o.robot_name = std::move(name);
+  return o;
+}
+SimulationOptions tracing_to(std::string path) {
+  SimulationOptions o;
+  o.trace_path = std::move(path);
+  return o;
+}
 World office() { return World(map::load_map(TINO_SOURCE_DIR "/kb/office.map")); }
 }  // namespace
 
 TEST_CASE("server phases: sync echoes, identity, OPEN, CLOSE; IDs 0-2 change meaning once connected") {
-  Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, {.robot_name = "robbie"});
+  Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, named("robbie"));
   pioneer::RateLimitedLog log({}, std::chrono::milliseconds(1000));
   ServerProtocol server(s, log);
   // An OPEN before syncing is ignored.
@@ -71,7 +81,7 @@ TEST_CASE("a run leaves an SVG picture and a pose trace") {
   scenario.door_changes = {{1.0, {"Door2", false}}};
   scenario.obstacles = {{{13000, 7600}, {13300, 7900}}};
   {
-    Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, {.trace_path = trace});
+    Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, tracing_to(trace));
     s.command({static_cast<std::uint8_t>(pioneer::Command::vel), 200, {}});
     for (int i = 0; i < 30; ++i) s.advance_cycle();
     const auto svg = render_svg(s.world(), s.recorder(), s.params().radius_mm);

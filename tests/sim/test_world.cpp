@@ -17,6 +17,12 @@ World office() { return World(map::load_map(TINO_SOURCE_DIR "/kb/office.map")); 
 
 pioneer::DecodedCommand cmd(pioneer::Command c, int arg) { return {static_cast<std::uint8_t>(c), arg, {}}; }
 
+SimulationOptions starting_at(Pose2 pose) {
+  SimulationOptions o;
+  o.start = pose;
+  return o;
+}
+
 void run(Simulation& s, double seconds) {
   for (int i = 0; i < std::lround(seconds / Simulation::kCycleS); ++i) s.advance_cycle();
 }
@@ -86,7 +92,7 @@ TEST_CASE("sonar misses a wall at steep incidence (specular reflection), and a s
 }
 
 TEST_CASE("kinematics: acceleration limits, rotation, MOVE and HEAD") {
-  Simulation s(office(), *pioneer::find_robot_params("pion1m"), {}, {.start = Pose2{11000, 4500, 0}});
+  Simulation s(office(), *pioneer::find_robot_params("pion1m"), {}, starting_at(Pose2{11000, 4500, 0}));
   s.command(cmd(pioneer::Command::vel, 300));
   s.advance_cycle();
   // 300 mm/s^2 by default: 30 mm/s after 0.1 s.
@@ -114,7 +120,7 @@ TEST_CASE("kinematics: acceleration limits, rotation, MOVE and HEAD") {
 }
 
 TEST_CASE("collisions: no passing through walls, stall flags in the SIP") {
-  Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, {.start = Pose2{14000, 4500, 0}});
+  Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, starting_at(Pose2{14000, 4500, 0}));
   s.command(cmd(pioneer::Command::vel, 400));
   run(s, 6);
   // Stopped by the east wall of Room12 at one body radius.
@@ -138,7 +144,7 @@ TEST_CASE("doors: closed is a wall across the gap, and doors change at a given t
   scenario.doors = {{"Door4", false}};
   scenario.door_changes = {{3.0, {"Door4", true}}};
   // Below Door4 in Room12, facing north through the gap toward Corridor1.
-  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, {.start = Pose2{12450, 6300, 90 * kDeg}});
+  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, starting_at(Pose2{12450, 6300, 90 * kDeg}));
   CHECK_FALSE(s.world().door_open("Door4"));
   s.command(cmd(pioneer::Command::vel, 300));
   run(s, 2.5);
@@ -162,7 +168,7 @@ TEST_CASE("obstacles the map does not know block the robot and echo") {
   const auto box = parse_obstacle("13000,4000,13400,5000", error);
   REQUIRE(box);
   scenario.obstacles = {*box};
-  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, {.start = Pose2{11000, 4500, 0}});
+  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, starting_at(Pose2{11000, 4500, 0}));
   s.command(cmd(pioneer::Command::vel, 300));
   run(s, 10);
   CHECK(s.truth().pose.x_mm == doctest::Approx(13000 - 230).epsilon(0.002));
@@ -178,8 +184,8 @@ TEST_CASE("obstacles the map does not know block the robot and echo") {
 }
 
 TEST_CASE("SIP encoding uses the announced subclass's units") {
-  Simulation p1(office(), *pioneer::find_robot_params("pion1m"), {}, {.start = Pose2{11000, 4500, 0}});
-  Simulation p3(office(), *pioneer::find_robot_params("p3dx-sh"), {}, {.start = Pose2{11000, 4500, 0}});
+  Simulation p1(office(), *pioneer::find_robot_params("pion1m"), {}, starting_at(Pose2{11000, 4500, 0}));
+  Simulation p3(office(), *pioneer::find_robot_params("p3dx-sh"), {}, starting_at(Pose2{11000, 4500, 0}));
   for (auto* s : {&p1, &p3}) {
     s->command(cmd(pioneer::Command::vel, 200));
     s->command(cmd(pioneer::Command::rvel, 10));
