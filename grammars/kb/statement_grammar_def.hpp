@@ -242,10 +242,10 @@ x3::rule<bad_left_side_id, ast::Rule> const bad_left_side = "a statement";
 auto const alternatives_def =
     concept_name[push] > +(or_op > named<ast::ConceptName>("a concept name after `{prev}`", concept_name)[push]);
 auto const disjunction_stmt_def =
-    locate[conjunction >> sub_op >> &(concept_name >> or_op) > alternatives > semicolon];
-auto const specialization_stmt_def = locate[identifier >> sub_op > conjunction > semicolon];
-auto const definition_stmt_def = locate[identifier >> def_op > conjunction > semicolon];
-auto const rule_stmt_def = locate[conjunction >> arrow > conjunction > semicolon];
+    locate[(conjunction >> sub_op >> &(concept_name >> or_op)) > alternatives > semicolon];
+auto const specialization_stmt_def = locate[(identifier >> sub_op) > conjunction > semicolon];
+auto const definition_stmt_def = locate[(identifier >> def_op) > conjunction > semicolon];
+auto const rule_stmt_def = locate[(conjunction >> arrow) > conjunction > semicolon];
 auto const bad_left_side_def = x3::omit[
     conjunction >>
     ((&(sub_op | def_op) >

@@ -22,8 +22,9 @@ char const* skip_blank(char const* p, char const* end) {
     } else if (*p == '/' && p + 1 < end && p[1] == '/') {
       while (p < end && *p != '\n') ++p;
     } else if (*p == '/' && p + 1 < end && p[1] == '*') {
-      char const* close = std::search(p + 2, end, "*/", "*/" + 2);
-      p = close == end ? end : close + 2;
+      std::string_view rest(p + 2, static_cast<std::size_t>(end - p - 2));
+      std::size_t close = rest.find("*/");
+      p = close == std::string_view::npos ? end : p + 2 + close + 2;
     } else {
       break;
     }
