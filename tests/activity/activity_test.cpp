@@ -259,3 +259,36 @@ TEST_CASE("an activity is begun once, by one executor") {
   activity = three_in_a_row();
   CHECK(executor.run(std::move(activity)).outcome == Outcome::succeeded);
 }
+
+namespace {
+// The example of docs/activities.md (the thesis's goToRoom of section 3.2.4).
+const Behavior follow_c1_d4{"FollowCorridor", {"Corridor1", "Door4"}};
+const Behavior enter_d4{"EnterDoor", {"Door4"}};
+const Behavior sense_d4{"SenseOpenDoor", {"Door4"}};
+const Behavior avoid{"AvoidObstacles"};
+
+Activity goToRoom() {
+  co_await start(avoid, noblock);
+  const Outcome reached = co_await start(follow_c1_d4, timeout(10s));
+  if (succeeded(reached)) {
+    if (const bool open = co_await sense(sense_d4, "OpenDoor4"); open) {
+      co_await start(enter_d4).or_fail();
+    } else {
+      co_await fail();
+    }
+  } else {
+    co_await fail();
+  }
+}
+}  // namespace
+
+TEST_CASE("the documented goToRoom runs as the thesis describes it") {
+  auto open = run(goToRoom(), {.world = {{"OpenDoor4", true}}, .durations = {{"AvoidObstacles", 1000}}});
+  CHECK(open.outcome == Outcome::succeeded);
+  CHECK(open.started() == Names{"AvoidObstacles()", "FollowCorridor(Corridor1, Door4)", "SenseOpenDoor(Door4)",
+                                "EnterDoor(Door4)"});
+  auto lost = run(goToRoom(), {.world = {{"OpenDoor4", true}}, .durations = {{"FollowCorridor", 500}}});
+  CHECK(lost.outcome == Outcome::failed);
+  CHECK(lost.trace[1].outcome == Outcome::timed_out);
+  CHECK(lost.trace[1].ended == 100);  // 10 s of 100 ms cycles
+}
