@@ -25,6 +25,9 @@ template <typename Parse>
 void with_parse_context(FileId file, const SourceManager& sources, DiagnosticEngine& diagnostics, Parse parse) {
   std::string_view text = sources.file(file).text();
   kb::ParseState state{sources, diagnostics, file, text.data(), text.data() + text.size()};
+  // Offsets stay relative to the file's first byte; a UTF-8 byte order mark
+  // (some editors write one) is skipped.
+  state.start = text.starts_with("\xEF\xBB\xBF") ? state.begin + 3 : state.begin;
   kb::skipper_parser skipper;
   skipper.state = &state;
   const kb::skipper_parser& const_skipper = skipper;
@@ -42,7 +45,7 @@ std::vector<ast::Statement> parse_statements(FileId file, const SourceManager& s
                                              DiagnosticEngine& diagnostics) {
   std::vector<ast::Statement> statements;
   with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
-    char const* first = state.begin;
+    char const* first = state.start;
     // Statement lists catch their own syntax errors; nothing escapes here.
     kb::grammar::knowledge_base.parse(first, state.end, context, x3::unused, statements);
   });
@@ -172,7 +175,7 @@ std::optional<ast::Conjunction> parse_concept_text(std::string origin, std::stri
   FileId file = sources.add(std::move(origin), std::move(text));
   std::optional<ast::Conjunction> result;
   with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
-    char const* first = state.begin;
+    char const* first = state.start;
     ast::Conjunction conjunction;
     try {
       bool parsed = kb::grammar::concept_expression.parse(first, state.end, context, x3::unused, conjunction);

@@ -19,6 +19,7 @@ struct ParseState {
   FileId file = 0;
   char const* begin = nullptr;
   char const* end = nullptr;
+  char const* start = nullptr;  // where parsing starts (after a byte order mark)
 
   // Counts syntax errors reported so far; a statement list compares it
   // before and after a statement to know whether a handler reported one.

@@ -4,6 +4,8 @@
 #include <array>
 #include <fmt/format.h>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace tino::kb {
 namespace {
@@ -123,22 +125,50 @@ void replace_all(std::string& text, std::string_view from, std::string_view to) 
   }
 }
 
-// "unexpected character `é`", or the same for a control character or a
-// byte that is not UTF-8; with the byte length of what it describes.
-std::pair<std::string, std::size_t> describe_unexpected(char const* p, char const* end) {
+// Symbols a user may copy from the thesis or type by habit, with what the
+// language writes instead.
+std::optional<std::string_view> replacement_for(char32_t c) {
+  switch (c) {
+    case U'→': case U'⟼': case U'⇒': case U'⟶': return "`↦` or `->` for a rule";
+    case U'∧': case U'⋀': return "`⊓`, `and` or `&` for a conjunction";
+    case U'∨': case U'⋁': return "`⊔`, `or` or `|` in a disjunction";
+    case U'≼': case U'⪯': case U'⊆': case U'≦': case U'⊂': case U'⊏': return "`≤`, `⊑` or `<=` for a specialization";
+    case U'≡': case U'≝': case U'≜': case U'≔': return "`≐` or `==` for a definition";
+    case U'¬': return "the concept that stands for not-S (`sensing R senses S / NotS`) or `notₖ S`";
+    case U'“': case U'”': case U'„': return "straight double quotes `\"` around a file name";
+    case U'−': case U'–': return "`-` (ASCII hyphen-minus) for a negative outcome";
+    case U'\u00A0': return "a plain space";
+    default: return std::nullopt;
+  }
+}
+
+// "unexpected character `é` (U+00E9)", or the same for a control character
+// or a byte that is not UTF-8; with the byte length of what it describes
+// and, for a symbol of another notation, what to write instead.
+struct Unexpected {
+  std::string message;
+  std::size_t length = 1;
+  std::optional<std::string_view> replacement;
+};
+
+Unexpected describe_unexpected(char const* p, char const* end) {
   CodePoint cp = decode_utf8(p, end);
   if (!cp.valid) {
-    return {fmt::format("unexpected byte 0x{:02x} (the text is not valid UTF-8)", static_cast<unsigned char>(*p)), 1};
+    return {fmt::format("unexpected byte 0x{:02x} (the text is not valid UTF-8)", static_cast<unsigned char>(*p)), 1, {}};
   }
+  auto code = static_cast<unsigned>(cp.value);
   if (cp.value < 0x20 || cp.value == 0x7F || (cp.value >= 0x80 && cp.value < 0xA0)) {
-    return {fmt::format("unexpected control character U+{:04X}", static_cast<unsigned>(cp.value)), cp.length};
+    return {fmt::format("unexpected control character U+{:04X}", code), cp.length, {}};
   }
-  return {fmt::format("unexpected character `{}`", std::string_view(p, cp.length)), cp.length};
+  std::string_view text(p, cp.length);
+  if (cp.value < 0x80) return {fmt::format("unexpected character `{}`", text), 1, {}};
+  return {fmt::format("unexpected character `{}` (U+{:04X})", text, code), cp.length, replacement_for(cp.value)};
 }
 
 void report_unexpected(ParseState& state, char const* at, std::optional<std::string> expected) {
-  auto [message, length] = describe_unexpected(at, state.end);
-  Diagnostic& d = state.diagnostics.error(std::move(message), state.loc(at, at + length));
+  Unexpected unexpected = describe_unexpected(at, state.end);
+  Diagnostic& d = state.diagnostics.error(std::move(unexpected.message), state.loc(at, at + unexpected.length));
+  if (unexpected.replacement) d.notes.push_back({fmt::format("help: write {}", *unexpected.replacement), std::nullopt});
   if (expected) d.notes.push_back({"note: expected " + *expected, std::nullopt});
 }
 
@@ -190,7 +220,17 @@ void report_expected(ParseState& state, char const* where, std::string_view whic
   if (is_reserved_word(next_token) && (expected.starts_with("a ") || expected.starts_with("an "))) {
     message += fmt::format(", but `{}` is a reserved word", next_token);
   }
-  state.diagnostics.error(std::move(message), state.loc(next, next + next_token.size()));
+  Diagnostic& d = state.diagnostics.error(std::move(message), state.loc(next, next + next_token.size()));
+  // `Concept A;` or `sensng S ...` reads as a concept expression that lacks
+  // its operator: the first word was probably a misspelt keyword.
+  if (expected.starts_with("`↦`, `≤` or `≐`")) {
+    static const std::vector<std::string> keywords = {"concept", "disjoint", "role", "individual", "moving",
+                                                      "sensing", "sense", "persist", "init", "goal",
+                                                      "include", "for"};
+    if (auto keyword = closest_name(std::string(previous), keywords)) {
+      d.notes.push_back({fmt::format("help: did you mean the keyword `{}`?", *keyword), std::nullopt});
+    }
+  }
 }
 
 void report_no_statement(ParseState& state, char const* at) {

@@ -1,5 +1,6 @@
 // Every statement and concept-expression form parses to the expected AST
 // (fields checked, not just success).
+#include "frontend/ast_walk.hpp"
 #include "parse_helpers.hpp"
 
 using namespace test;
@@ -253,4 +254,31 @@ TEST_CASE("a concept expression from the command line") {
   auto ascii = tino::parse_concept_text("<command line>", "  Corridor1 and all R.(A & B)  ", sources, diagnostics);
   REQUIRE(ascii.has_value());
   CHECK(ast::to_source(*ascii) == "Corridor1 and all R.(A and B)");
+}
+
+namespace {
+// Checks that every node of a statement has a non-empty range inside its file.
+struct LocationChecker {
+  const Parsed& parsed;
+  std::size_t nodes = 0;
+  void node(ast::Node& n) {
+    ++nodes;
+    INFO("node text: " << parsed.text_of(n.loc));
+    CHECK(n.loc.end > n.loc.begin);
+    CHECK(n.loc.end <= parsed.sources.file(n.loc.file).text().size());
+  }
+  void name(ast::Identifier& i) { CHECK(parsed.text_of(i.loc).find(i.text.substr(0, 1)) == 0); }
+  void value(ast::Identifier&) {}
+};
+}  // namespace
+
+TEST_CASE("every node of every statement has its location") {
+  auto p = parse_ok(
+      "concept A, B; disjoint A, B; role r; individual i : A ⊓ ∃r.{j};\n"
+      "moving M = F(a, 1) cost 2; sensing S senses P / N = G(b) cost 1 prior 0.5;\n"
+      "A ⊓ notₖ P ↦ ∃ₖ S⁺ ⊓ ∀S⁻.(N ⊓ ⊤) ⊓ ∀r.∀r.B; sense S when A; persist A through M, S+;\n"
+      "⊤ ⊑ P ⊔ N; init A; goal G1: B from A; A ≤ B; B ≐ A ⊓ top;\n");
+  LocationChecker checker{*p};
+  for (ast::Statement& s : p->kb.statements) ast::walk(s, checker);
+  CHECK(checker.nodes > 60);
 }

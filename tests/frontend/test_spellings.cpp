@@ -104,6 +104,6 @@ TEST_CASE("a UTF-8 KB parses in every build, Debug with assertions included") {
   CHECK(p->kb.statements.size() == 1);
   auto q = parse("Größe ≤ A;\nB ≤ C;");  // names are ASCII: reported, not a crash
   REQUIRE(q->messages().size() == 1);
-  CHECK(q->messages()[0] == "1:3: unexpected character `ö`");
+  CHECK(q->messages()[0] == "1:3: unexpected character `ö` (U+00F6)");
   CHECK(q->kb.statements.size() == 1);
 }

@@ -66,6 +66,21 @@ TEST_CASE("statement-level errors") {
   CHECK(errors_of("A ≤ Room$;") == std::vector<std::string>{"1:10: expected a family variable name after `$`"});
 }
 
+TEST_CASE("a misspelt statement keyword gets a hint") {
+  auto p = parse("Concept A, B;\nsensng S senses P / N;");
+  CHECK(p->messages() == std::vector<std::string>{
+                             "1:9: expected `↦`, `≤` or `≐` after the concept expression",
+                             "2:8: expected `↦`, `≤` or `≐` after the concept expression",
+                         });
+  const auto& d = p->diagnostics.diagnostics();
+  REQUIRE(d.size() == 2);
+  REQUIRE(d[0].notes.size() == 1);
+  CHECK(d[0].notes[0].message == "help: did you mean the keyword `concept`?");
+  REQUIRE(d[1].notes.size() == 1);
+  CHECK(d[1].notes[0].message == "help: did you mean the keyword `sensing`?");
+  CHECK(parse("Corridor1;")->diagnostics.diagnostics().at(0).notes.empty());
+}
+
 TEST_CASE("reserved words are not names") {
   CHECK(errors_of("concept role;") ==
         std::vector<std::string>{"1:9: expected a concept name after `concept`, but `role` is a reserved word"});
@@ -85,7 +100,7 @@ TEST_CASE("columns count code points after Unicode text on the same line") {
 }
 
 TEST_CASE("stray bytes and invalid UTF-8 are unexpected characters, never a crash") {
-  CHECK(errors_of("A ≤ é;") == std::vector<std::string>{"1:5: unexpected character `é`"});
+  CHECK(errors_of("A ≤ é;") == std::vector<std::string>{"1:5: unexpected character `é` (U+00E9)"});
   CHECK(errors_of("A \xff B;") == std::vector<std::string>{"1:3: unexpected byte 0xff (the text is not valid UTF-8)"});
   CHECK(errors_of("A ≤ B\x01;") == std::vector<std::string>{"1:6: unexpected control character U+0001"});
   CHECK(errors_of("# hello\nA ≤ B;") == std::vector<std::string>{"1:1: unexpected character `#`"});
@@ -96,6 +111,30 @@ TEST_CASE("stray bytes and invalid UTF-8 are unexpected characters, never a cras
   REQUIRE(p->diagnostics.diagnostics().size() == 1);
   REQUIRE(p->diagnostics.diagnostics()[0].notes.size() == 1);
   CHECK(p->diagnostics.diagnostics()[0].notes[0].message == "note: expected a concept expression after `≤`");
+}
+
+TEST_CASE("symbols of other notations get a hint at what to write instead") {
+  auto p = parse("CloseToDoor4 ⪯ Corridor1;\nA → B;\ninclude “office.kb”;\nA\u00A0≤ B;");
+  CHECK(p->messages() == std::vector<std::string>{
+                             "1:14: unexpected character `⪯` (U+2AAF)",
+                             "2:3: unexpected character `→` (U+2192)",
+                             "3:9: unexpected character `“` (U+201C)",
+                             "4:2: unexpected character `\u00A0` (U+00A0)",
+                         });
+  const auto& d = p->diagnostics.diagnostics();
+  REQUIRE(d.size() == 4);
+  REQUIRE(d[0].notes.size() == 2);
+  CHECK(d[0].notes[0].message == "help: write `≤`, `⊑` or `<=` for a specialization");
+  CHECK(d[1].notes[0].message == "help: write `↦` or `->` for a rule");
+  CHECK(d[2].notes[0].message == "help: write straight double quotes `\"` around a file name");
+  CHECK(d[3].notes[0].message == "help: write a plain space");
+}
+
+TEST_CASE("a UTF-8 byte order mark at the start of a file is skipped") {
+  auto p = parse("\xEF\xBB\xBF" "A ≤ B;\nC ≤ ;");
+  CHECK(p->messages() == std::vector<std::string>{"2:5: expected a concept expression after `≤`"});
+  REQUIRE(p->kb.statements.size() == 1);
+  CHECK(p->kb.statements[0].get().which() == 1);
 }
 
 TEST_CASE("an unterminated block comment is reported where it starts") {
