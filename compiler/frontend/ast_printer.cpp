@@ -14,7 +14,16 @@ std::string join(const std::vector<Identifier>& names) {
   return out;
 }
 
-std::string number(double value) { return fmt::format("{}", value); }
+// The shortest decimal that reads back as the same double; never the
+// exponent form, which the language does not accept.
+std::string number(double value) {
+  std::string shortest = fmt::format("{}", value);
+  if (shortest.find_first_of("eE") == std::string::npos) return shortest;
+  std::string fixed = fmt::format("{:.17f}", value);
+  while (fixed.size() > 1 && fixed.back() == '0') fixed.pop_back();
+  if (fixed.back() == '.') fixed.pop_back();
+  return fixed;
+}
 
 struct Printer {
   using result_type = std::string;

@@ -125,7 +125,7 @@ TEST_CASE("rules: hooks, ALL and sensing outcomes") {
   CHECK(all_of(s.rhs.terms[1]).role.polarity == ast::Polarity::negative);
 }
 
-TEST_CASE("ALL binds tighter than conjunction; parentheses group; ALL nests") {
+TEST_CASE("ALL binds tighter than conjunction, parentheses group, ALL nests") {
   auto p = parse_ok("A ↦ ∀R.B ⊓ C;\nA ↦ ∀R.(B ⊓ C);\nA ↦ ∀R.∀S.C;\nA ↦ (B ⊓ (C ⊓ D)) ⊓ E;");
   const auto& loose = statement_as<ast::Rule>(*p, 0);
   REQUIRE(loose.rhs.terms.size() == 2);

@@ -52,7 +52,7 @@ TEST_CASE("several variables, ${X} inside a name, and every kind of name substit
   CHECK(p->sources.expansion(rule.loc.expansion).bindings == "D = 4, R = 12");
 }
 
-TEST_CASE("families nest; values may use outer variables; inner variables shadow outer ones") {
+TEST_CASE("families nest, values may use outer variables, inner variables shadow outer ones") {
   auto p = parse_ok(
       "for X in 1, 2 { for Y in ${X}a, ${X}b { C$Y ≤ D$X; } }\n"
       "for X in 1 { for X in 7 { E$X ≤ F; } }");
@@ -93,7 +93,7 @@ TEST_CASE("`$X` outside a family, or expanding to something that is not a name")
   CHECK(parse("for X in and2 { $X ≤ Room; }")->messages().empty());
 }
 
-TEST_CASE("family variables: plain names, each listed once; no include inside") {
+TEST_CASE("family variables are plain names listed once, and no include inside a family") {
   CHECK(parse("for X, X in (1, 2) { A$X ≤ B; }")->messages() ==
         std::vector<std::string>{"1:8: the family variable `X` is listed twice"});
   CHECK(parse("for X in 1 { include \"a.kb\"; }")->messages() ==

@@ -96,6 +96,12 @@ TEST_CASE("the printer's output parses back to the same AST") {
   CHECK(reparsed->source() == printed);
 }
 
+TEST_CASE("numbers print as decimals that read back") {
+  auto p = parse_ok("moving M cost 0.0000001;\nmoving N cost 120000000000000000000000;\nsensing S senses P / Q prior 0.25;");
+  CHECK(p->source() ==
+        "moving M cost 0.0000001;\nmoving N cost 120000000000000000000000;\nsensing S senses P / Q prior 0.25;\n");
+}
+
 TEST_CASE("a UTF-8 KB parses in every build, Debug with assertions included") {
   // X3's standard-encoding classifiers assert on bytes >= 0x80 without
   // NDEBUG; the grammar must not use them. This test runs in the Debug

@@ -9,7 +9,7 @@ namespace {
 std::vector<std::string> errors_of(const std::string& text) { return parse(text)->messages(); }
 }  // namespace
 
-TEST_CASE("a missing `;` is shown right after the statement's last token") {
+TEST_CASE("a missing semicolon is shown right after the statement's last token") {
   CHECK(errors_of("A ≤ B\nC ≤ D;") == std::vector<std::string>{"1:6: expected `;` after the statement"});
   CHECK(errors_of("individual Door4 Door;") == std::vector<std::string>{"1:17: expected `;` after the statement"});
 }
