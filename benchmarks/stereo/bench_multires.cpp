@@ -59,11 +59,11 @@ int main() {
   const SyntheticCamera cam;  // 320x120, f = 240 px, Tx = 9 cm
   const auto frames = make_frames(cam);
   const MultiresParams params;  // 16/16/16 and thresholds 30/15
-  const MultiresStereo multires(params);
+  MultiresStereo multires(params);
   const LevelParams wide{params.largest_disparity(), params.levels[0].block_size};
   MultiresParams band = params;
   band.band_rows = 24;  // only the horizontal portion the line is sampled from (section 7.4)
-  const MultiresStereo multires_band(band);
+  MultiresStereo multires_band(band);
 
   // Accuracy, on every frame once.
   long both = 0, agree = 0, fused_valid = 0, wide_valid = 0, truth_cols = 0;
@@ -88,20 +88,26 @@ int main() {
     }
   }
 
-  // Throughput, interleaved so that machine noise hits both alike.
+  // Throughput, interleaved so that machine noise hits both alike. Both sides
+  // keep their StereoBM objects and buffers across frames (the steady state
+  // of a running robot): fresh buffers per frame cost page faults here that
+  // outweigh the matching at this size.
   const int rounds = 60;
   double t_multi = 0, t_wide = 0, t_band = 0;
+  MultiresResult m, b;
+  BlockMatcher wide_matcher(wide, params);
+  cv::Mat w;
   for (int r = 0; r < rounds; ++r)
     for (const auto& f : frames) {
       auto t0 = Clock::now();
-      auto m = multires.compute(f.pair.left, f.pair.right);
+      multires.compute_into(f.pair.left, f.pair.right, m);
       t_multi += seconds_since(t0);
       t0 = Clock::now();
-      auto w = match_stereo_bm(f.pair.left, f.pair.right, wide, params);
-      auto wl = sample_line(w, params.line_rows);
+      wide_matcher.compute(f.pair.left, f.pair.right, w);
+      const auto wl = sample_line(w, params.line_rows);
       t_wide += seconds_since(t0);
       t0 = Clock::now();
-      auto b = multires_band.compute(f.pair.left, f.pair.right);
+      multires_band.compute_into(f.pair.left, f.pair.right, b);
       t_band += seconds_since(t0);
       if (m.fused_line.disparity.empty() || wl.disparity.empty() || b.fused_line.disparity.empty()) return 1;
     }
@@ -115,7 +121,7 @@ int main() {
   calib.geometry.focal_px = cam.focal_px;
   calib.geometry.baseline_m = cam.baseline_m;
   calib.geometry.centre_x = cam.cx();
-  const StereoRangeSensor sensor(calib);
+  StereoRangeSensor sensor(calib);
   std::vector<double> latencies;
   for (int r = 0; r < rounds; ++r)
     for (const auto& f : frames) {

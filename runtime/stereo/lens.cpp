@@ -53,8 +53,12 @@ cv::Point2d distort_point(const LensParams& lens, cv::Point2d p) {
 
 cv::Mat RemapTables::apply(const cv::Mat& image) const {
   cv::Mat out;
-  cv::remap(image, out, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
+  apply_into(image, out);
   return out;
+}
+
+void RemapTables::apply_into(const cv::Mat& image, cv::Mat& out) const {
+  cv::remap(image, out, map_x, map_y, cv::INTER_LINEAR, cv::BORDER_CONSTANT, cv::Scalar(0));
 }
 
 RemapTables make_remap_tables(const LensParams& lens_in, cv::Size size, ImageAlignment align) {

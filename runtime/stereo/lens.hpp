@@ -45,6 +45,8 @@ struct ImageAlignment {
 struct RemapTables {
   cv::Mat map_x, map_y;  ///< CV_32F
   cv::Mat apply(const cv::Mat& image) const;
+  /// The same into `out` (reused when already sized).
+  void apply_into(const cv::Mat& image, cv::Mat& out) const;
 };
 
 RemapTables make_remap_tables(const LensParams& lens, cv::Size size, ImageAlignment alignment = {});

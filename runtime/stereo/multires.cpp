@@ -26,58 +26,63 @@ void MultiresParams::validate() const {
   if (band_rows < 0) throw std::invalid_argument("band_rows must be >= 0");
 }
 
-cv::Mat match_stereo_bm(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
-                        const MultiresParams& common) {
+namespace {
+cv::Ptr<cv::StereoBM> make_bm(const LevelParams& level, const MultiresParams& common) {
   auto bm = cv::StereoBM::create(level.num_disparities, level.block_size);
   bm->setTextureThreshold(common.texture_threshold);
   bm->setUniquenessRatio(common.uniqueness_ratio);
   bm->setSpeckleWindowSize(common.speckle_window);
   bm->setSpeckleRange(common.speckle_range);
   bm->setDisp12MaxDiff(common.left_right_max_diff);
-  cv::Mat raw;
-  bm->compute(left, right, raw);
-  // StereoBM returns 16x fixed point; anything below minDisparity (0) is "no match".
-  cv::Mat out(raw.size(), CV_32F);
+  return bm;
+}
+
+// StereoBM returns 16x fixed point; anything below minDisparity (0) is "no match".
+void to_float_disparity(const cv::Mat& raw, cv::Mat& out) {
+  out.create(raw.size(), CV_32F);
   for (int r = 0; r < raw.rows; ++r) {
     const auto* src = raw.ptr<short>(r);
     auto* dst = out.ptr<float>(r);
     for (int c = 0; c < raw.cols; ++c) dst[c] = src[c] < 0 ? kInvalid : src[c] / 16.0f;
   }
+}
+}  // namespace
+
+cv::Mat match_stereo_bm(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
+                        const MultiresParams& common) {
+  cv::Mat raw, out;
+  make_bm(level, common)->compute(left, right, raw);
+  to_float_disparity(raw, out);
   return out;
+}
+
+BlockMatcher::BlockMatcher(const LevelParams& level, const MultiresParams& common)
+    : bm_(make_bm(level, common)) {}
+
+void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& out) {
+  bm_->compute(left, right, raw_);
+  to_float_disparity(raw_, out);
 }
 
 namespace {
 
 // Expands a map of width w/factor to width w by column replication and scales
 // its disparities to full-width pixels; NaN stays NaN.
-cv::Mat expand(const cv::Mat& map, int factor, int full_width) {
-  cv::Mat out(map.rows, full_width, CV_32F);
-  for (int r = 0; r < map.rows; ++r) {
-    const auto* src = map.ptr<float>(r);
-    auto* dst = out.ptr<float>(r);
-    for (int c = 0; c < full_width; ++c) {
-      const int sc = std::min(c / factor, map.cols - 1);
-      dst[c] = src[sc] * static_cast<float>(factor);
-    }
-  }
-  return out;
+void expand(const cv::Mat& map, int factor, int full_width, cv::Mat& out) {
+  cv::resize(map, out, cv::Size(full_width, map.rows), 0, 0, cv::INTER_NEAREST);
+  out *= static_cast<double>(factor);  // NaN * factor stays NaN
 }
 
 // Halves the width by averaging column pairs (bilinear at an exact factor of 2
-// samples midway between two columns, which is that average, on OpenCV's fast
-// path; INTER_AREA with a 1-D factor takes a much slower generic one).
-cv::Mat halve_width(const cv::Mat& img) {
-  cv::Mat out;
+// samples midway between two columns, which is that average).
+void halve_width(const cv::Mat& img, cv::Mat& out) {
   cv::resize(img, out, cv::Size(img.cols / 2, img.rows), 0, 0, cv::INTER_LINEAR);
-  return out;
 }
 
-}  // namespace
-
-cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter,
-                         float low_threshold, float mid_threshold) {
+void fuse_into(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter, float low_threshold,
+               float mid_threshold, cv::Mat& out) {
   CV_Assert(full.size() == half.size() && full.size() == quarter.size());
-  cv::Mat out(full.size(), CV_32F);
+  out.create(full.size(), CV_32F);
   for (int r = 0; r < full.rows; ++r) {
     const auto* f = full.ptr<float>(r);
     const auto* h = half.ptr<float>(r);
@@ -93,6 +98,14 @@ cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat
         o[c] = f[c];
     }
   }
+}
+
+}  // namespace
+
+cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter,
+                         float low_threshold, float mid_threshold) {
+  cv::Mat out;
+  fuse_into(full, half, quarter, low_threshold, mid_threshold, out);
   return out;
 }
 
@@ -118,9 +131,25 @@ DisparityLine sample_line(const cv::Mat& map, int rows) {
   return line;
 }
 
-MultiresStereo::MultiresStereo(MultiresParams params) : params_(params) { params_.validate(); }
+namespace {
+const MultiresParams& validated(const MultiresParams& p) {
+  p.validate();
+  return p;
+}
+}  // namespace
 
-MultiresResult MultiresStereo::compute(const cv::Mat& left_in, const cv::Mat& right_in) const {
+MultiresStereo::MultiresStereo(MultiresParams params)
+    : params_(validated(params)),
+      matchers_{BlockMatcher(params_.levels[0], params_), BlockMatcher(params_.levels[1], params_),
+                BlockMatcher(params_.levels[2], params_)} {}
+
+MultiresResult MultiresStereo::compute(const cv::Mat& left, const cv::Mat& right) {
+  MultiresResult result;
+  compute_into(left, right, result);
+  return result;
+}
+
+void MultiresStereo::compute_into(const cv::Mat& left_in, const cv::Mat& right_in, MultiresResult& result) {
   if (left_in.empty() || right_in.empty()) throw std::invalid_argument("empty stereo image");
   if (left_in.size() != right_in.size())
     throw std::invalid_argument(fmt::format("stereo images differ in size: {}x{} and {}x{}",
@@ -140,22 +169,25 @@ MultiresResult MultiresStereo::compute(const cv::Mat& left_in, const cv::Mat& ri
     right = right_in(band);
   }
 
-  MultiresResult result;
-  cv::Mat l = left, r = right;
+  left_levels_[0] = left;
+  right_levels_[0] = right;
   for (int level = 0; level < 3; ++level) {
-    const int factor = 1 << level;
     if (level > 0) {
-      l = halve_width(l);
-      r = halve_width(r);
+      halve_width(left_levels_[level - 1], left_levels_[level]);
+      halve_width(right_levels_[level - 1], right_levels_[level]);
     }
-    const cv::Mat d = match_stereo_bm(l, r, params_.levels[level], params_);
-    result.level_maps[level] = level == 0 ? d : expand(d, factor, left.cols);
-    result.level_lines[level] = sample_line(result.level_maps[level], params_.line_rows);
+    auto& full_map = result.level_maps[level];
+    if (level == 0) {
+      matchers_[0].compute(left_levels_[0], right_levels_[0], full_map);
+    } else {
+      matchers_[level].compute(left_levels_[level], right_levels_[level], level_disparity_[level]);
+      expand(level_disparity_[level], 1 << level, left.cols, full_map);
+    }
+    result.level_lines[level] = sample_line(full_map, params_.line_rows);
   }
-  result.fused = fuse_disparities(result.level_maps[0], result.level_maps[1], result.level_maps[2],
-                                  params_.low_threshold, params_.mid_threshold);
+  fuse_into(result.level_maps[0], result.level_maps[1], result.level_maps[2], params_.low_threshold,
+            params_.mid_threshold, result.fused);
   result.fused_line = sample_line(result.fused, params_.line_rows);
-  return result;
 }
 
 }  // namespace tino::stereo

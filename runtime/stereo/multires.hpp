@@ -4,6 +4,7 @@
 // quarter-width pairs; the maps are expanded back to full width and fused by
 // two disparity thresholds (low resolution for near objects, high for far ones).
 #include <array>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
 #include "stereo/types.hpp"
@@ -69,16 +70,36 @@ cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat
 /// Median of the valid values of `rows` rows around the middle, per column.
 DisparityLine sample_line(const cv::Mat& disparity_map, int rows);
 
+/// One StereoBM kept across frames with its output buffers: StereoBM's
+/// internal buffers and ours are then allocated once, not per frame (fresh
+/// buffers cost page faults that, at 320x120, outweigh the matching itself).
+/// Not thread-safe: one instance per thread.
+class BlockMatcher {
+ public:
+  BlockMatcher(const LevelParams& level, const MultiresParams& common);
+  /// Float disparities (pixels, NaN = invalid), written into `out` (reused when sized).
+  void compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& out);
+
+ private:
+  cv::Ptr<cv::StereoBM> bm_;
+  cv::Mat raw_;
+};
+
 class MultiresStereo {
  public:
   explicit MultiresStereo(MultiresParams params = {});
   /// left/right: rectified CV_8U grey images of the same size. Throws
   /// std::invalid_argument on empty, mismatched or too-narrow input.
-  MultiresResult compute(const cv::Mat& left, const cv::Mat& right) const;
+  MultiresResult compute(const cv::Mat& left, const cv::Mat& right);
+  /// The same into `out`, whose buffers are reused from frame to frame (the
+  /// fast path: no allocation once the sizes are settled).
+  void compute_into(const cv::Mat& left, const cv::Mat& right, MultiresResult& out);
   const MultiresParams& params() const { return params_; }
 
  private:
   MultiresParams params_;
+  std::array<BlockMatcher, 3> matchers_;
+  std::array<cv::Mat, 3> left_levels_, right_levels_, level_disparity_;
 };
 
 }  // namespace tino::stereo

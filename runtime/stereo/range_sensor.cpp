@@ -17,31 +17,41 @@ StereoRangeSensor::StereoRangeSensor(StereoCalibration c)
 }
 
 namespace {
-cv::Mat to_grey_size(const cv::Mat& img, cv::Size size) {
+void to_grey_size(const cv::Mat& img, cv::Size size, cv::Mat& out) {
   if (img.empty()) throw std::invalid_argument("empty image in stereo frame");
   cv::Mat grey;
   if (img.channels() == 3)
     cv::cvtColor(img, grey, cv::COLOR_BGR2GRAY);
   else if (img.channels() == 4)
     cv::cvtColor(img, grey, cv::COLOR_BGRA2GRAY);
-  else
+  else if (img.channels() == 1)
     grey = img;
+  else
+    throw std::invalid_argument("stereo frame images must be grey, BGR or BGRA");
   if (grey.depth() != CV_8U) grey.convertTo(grey, CV_8U);
-  if (grey.size() != size) cv::resize(grey, grey, size, 0, 0, cv::INTER_AREA);
-  return grey;
+  if (grey.size() != size)
+    cv::resize(grey, out, size, 0, 0, cv::INTER_AREA);
+  else
+    out = grey;
 }
 }  // namespace
 
 std::pair<cv::Mat, cv::Mat> StereoRangeSensor::rectify(const StereoFrame& frame) const {
   const cv::Size size{calibration_.image_width, calibration_.image_height};
-  return {left_maps_.apply(to_grey_size(frame.left, size)),
-          right_maps_.apply(to_grey_size(frame.right, size))};
+  cv::Mat l, r;
+  to_grey_size(frame.left, size, l);
+  to_grey_size(frame.right, size, r);
+  return {left_maps_.apply(l), right_maps_.apply(r)};
 }
 
-RangeReading StereoRangeSensor::process(const StereoFrame& frame) const {
-  const auto [left, right] = rectify(frame);
-  const auto result = matcher_.compute(left, right);
-  return {triangulate(result.fused_line, calibration_.geometry), result.fused_line, frame.timestamp_s};
+RangeReading StereoRangeSensor::process(const StereoFrame& frame) {
+  const cv::Size size{calibration_.image_width, calibration_.image_height};
+  to_grey_size(frame.left, size, left_grey_);
+  to_grey_size(frame.right, size, right_grey_);
+  left_maps_.apply_into(left_grey_, left_rect_);
+  right_maps_.apply_into(right_grey_, right_rect_);
+  matcher_.compute_into(left_rect_, right_rect_, work_);
+  return {triangulate(work_.fused_line, calibration_.geometry), work_.fused_line, frame.timestamp_s};
 }
 
 }  // namespace tino::stereo

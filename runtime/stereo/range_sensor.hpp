@@ -23,8 +23,9 @@ class StereoRangeSensor {
   explicit StereoRangeSensor(StereoCalibration calibration);
 
   /// Converts to grey, resizes to the calibrated frame size, rectifies and ranges.
-  /// Throws std::invalid_argument on an empty frame.
-  RangeReading process(const StereoFrame& frame) const;
+  /// Throws std::invalid_argument on an empty frame. Reuses internal buffers
+  /// from frame to frame: one sensor per thread.
+  RangeReading process(const StereoFrame& frame);
   /// The rectified grey pair, for inspection.
   std::pair<cv::Mat, cv::Mat> rectify(const StereoFrame& frame) const;
 
@@ -34,6 +35,8 @@ class StereoRangeSensor {
   StereoCalibration calibration_;
   RemapTables left_maps_, right_maps_;
   MultiresStereo matcher_;
+  MultiresResult work_;
+  cv::Mat left_grey_, right_grey_, left_rect_, right_rect_;
 };
 
 }  // namespace tino::stereo

@@ -1,16 +1,16 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 
 tino_add_test(test_stereo_multires
-  SOURCES test_multires_aloe.cpp test_pipeline_units.cpp
+  SOURCES test_main.cpp test_multires_aloe.cpp test_pipeline_units.cpp
   LIBS tino_stereo fmt::fmt
   LABELS stereo)
 
 tino_add_test(test_stereo_calibration
-  SOURCES test_plumb_line.cpp test_pipeline_units.cpp
+  SOURCES test_main.cpp test_plumb_line.cpp
   LIBS tino_stereo fmt::fmt opencv_calib3d
   LABELS stereo)
 
 tino_add_test(test_stereo_synthetic
-  SOURCES test_synthetic.cpp test_pipeline_units.cpp
+  SOURCES test_main.cpp test_synthetic.cpp
   LIBS tino_stereo fmt::fmt
   LABELS stereo)

@@ -52,7 +52,7 @@ TEST_CASE("aloe quarter size: fused three-level map against one wide StereoBM ru
   const double scale = 320.0 / 1282.0;  // ground truth is in full-size (1282 wide) pixels
 
   MultiresParams params;  // defaults: 16/16/16, thresholds 30 / 15
-  const MultiresStereo multires(params);
+  MultiresStereo multires(params);
   const auto result = multires.compute(left, right);
   const cv::Mat single =
       match_stereo_bm(left, right, {params.largest_disparity(), params.levels[0].block_size}, params);

@@ -1,2 +1,97 @@
-#define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
+
+#include <cmath>
+#include <stdexcept>
+
+#include "stereo/calibration_file.hpp"
+#include "stereo/frame_source.hpp"
+#include "stereo/multires.hpp"
+#include "stereo/triangulation.hpp"
+
+using namespace tino::stereo;
+
+// Shared by the three stereo test executables: small, fast checks of the plumbing.
+
+TEST_CASE("triangulation keeps invalid disparities invalid and ranges valid ones") {
+  StereoGeometry g;
+  g.focal_px = 240;
+  g.baseline_m = 0.09;
+  g.centre_x = 159.5;
+  DisparityLine line;
+  line.image_width = 320;
+  line.disparity.assign(320, kInvalid);
+  line.disparity[160] = 14.4f;  // 1.5 m
+  line.disparity[10] = 0.1f;    // beyond min_disparity: too far to tell
+  const RangeLine r = triangulate(line, g);
+  REQUIRE(r.samples.size() == 320);
+  CHECK(r.valid_count() == 1);
+  CHECK(r.samples[160].valid);
+  CHECK(r.samples[160].x == doctest::Approx(1.5).epsilon(0.001));
+  CHECK_FALSE(r.samples[10].valid);
+  CHECK_FALSE(r.samples[0].valid);
+  g.baseline_m = 0;
+  CHECK_THROWS_AS(triangulate(line, g), std::invalid_argument);
+}
+
+TEST_CASE("multires parameters refuse what StereoBM would refuse") {
+  MultiresParams p;
+  p.levels[1].num_disparities = 24;  // the thesis's value: not a multiple of 16
+  CHECK_THROWS_AS(MultiresStereo{p}, std::invalid_argument);
+  MultiresParams q;
+  q.low_threshold = 10;
+  q.mid_threshold = 20;
+  CHECK_THROWS_AS(MultiresStereo{q}, std::invalid_argument);
+  MultiresStereo ok{};
+  CHECK_THROWS_AS(ok.compute(cv::Mat(120, 320, CV_8U), cv::Mat(100, 320, CV_8U)), std::invalid_argument);
+  CHECK_THROWS_AS(ok.compute(cv::Mat(120, 96, CV_8U), cv::Mat(120, 96, CV_8U)), std::invalid_argument);  // < 4 x (16 + 9)
+}
+
+TEST_CASE("calibration file round-trips and names what is wrong") {
+  StereoCalibration c;
+  c.left = {0.1, 160, 60, 320, 120};
+  c.right = {0.08, 158, 61, 320, 120};
+  c.right_alignment = {1.25, 0.004};
+  c.geometry.focal_px = 240;
+  c.geometry.baseline_m = 0.09;
+  c.geometry.centre_x = 159.5;
+  c.geometry.disparity_offset = 0.3;
+  c.geometry.mount_pan = 0.5;
+  const StereoCalibration back = calibration_from_json(to_json(c));
+  CHECK(back.left.k1 == doctest::Approx(0.1));
+  CHECK(back.right.oy == doctest::Approx(61));
+  CHECK(back.right_alignment.delta_ty == doctest::Approx(1.25));
+  CHECK(back.geometry.disparity_offset == doctest::Approx(0.3));
+  CHECK(back.geometry.mount_pan == doctest::Approx(0.5));
+  CHECK(back.pipeline.levels[2].num_disparities == 16);
+
+  auto message = [](const std::string& text) {
+    try {
+      calibration_from_json(text);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  CHECK(message("{not json").find("not JSON") != std::string::npos);
+  std::string no_focal = to_json(c);
+  no_focal.replace(no_focal.find("\"focal_px\""), 10, "\"focal_qx\"");
+  CHECK(message(no_focal).find("geometry.focal_px") != std::string::npos);
+  std::string bad_levels = to_json(c);
+  bad_levels.replace(bad_levels.find("\"num_disparities\": 16"), 21, "\"num_disparities\": 24");
+  CHECK(message(bad_levels).find("multiple of 16") != std::string::npos);
+  CHECK_THROWS_AS(read_calibration("/nonexistent/head.json"), std::runtime_error);
+}
+
+TEST_CASE("frame sources: file patterns and malformed specs") {
+  const std::string dir = std::string(TINO_SOURCE_DIR) + "/tests/data/stereo/";
+  auto src = open_frame_source("files:" + dir + "aloeL_320.png," + dir + "aloeR_320.png,0,0");
+  auto f = src->next();
+  REQUIRE(f.has_value());
+  CHECK(f->left.cols == 320);
+  CHECK_FALSE(src->next().has_value());
+  CHECK_THROWS_AS(open_frame_source("camera"), std::invalid_argument);
+  CHECK_THROWS_AS(open_frame_source("v4l2:a,b"), std::invalid_argument);
+  CallbackFrameSource cb([] { return std::optional<StereoFrame>{}; }, "simulator");
+  CHECK(cb.describe() == "simulator");
+  CHECK_FALSE(cb.next().has_value());
+}

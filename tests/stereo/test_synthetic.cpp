@@ -97,7 +97,7 @@ TEST_CASE("range error at 1.5 m on a rendered distorted head, before and after p
   wall.walls.push_back({{1.5, 3.0}, {1.5, -3.0}, 5, 1.0});  // a flat surface 1.5 m ahead, like the door of Fig. 7.6
   const StereoFrame frame = render_stereo(wall, cam, {});
 
-  const StereoRangeSensor raw(calibration_for(cam, LensParams::ideal(cam.width, cam.height),
+  StereoRangeSensor raw(calibration_for(cam, LensParams::ideal(cam.width, cam.height),
                                               LensParams::ideal(cam.width, cam.height)));
   // External calibration (section 7.3.3): Delta_Ty and psi from the uniformity
   // of the disparity map, Delta_Tx from a far object.
@@ -123,7 +123,7 @@ TEST_CASE("range error at 1.5 m on a rendered distorted head, before and after p
                       "median point-to-line distance {:.1f} mm -> {:.1f} mm",
                       refined.k1_scale, calib.left.k1, calib.right.k1, 1000 * refined.residual_before_m,
                       1000 * refined.residual_after_m));
-  const StereoRangeSensor calibrated(calib);
+  StereoRangeSensor calibrated(calib);
   const auto e_raw = depth_errors(raw.process(frame).range, wall, cam);
   const auto e_cal = depth_errors(calibrated.process(frame).range, wall, cam);
   MESSAGE(fmt::format("wall at 1.5 m: uncalibrated {} readings, median error {:.1f}%, 95th pct {:.1f}%, max {:.1f}%",
@@ -146,7 +146,7 @@ StereoCalibration ideal_head(const SyntheticCamera& cam) {
 
 TEST_CASE("door-open routine on rendered doorways: open, closed, and unknown when the data are poor") {
   SyntheticCamera cam;  // an ideal head: this test is about the interpretation
-  const StereoRangeSensor sensor(ideal_head(cam));
+  StereoRangeSensor sensor(ideal_head(cam));
   struct Case {
     double distance, width, centre;
     bool open;
@@ -185,7 +185,7 @@ TEST_CASE("door-open routine on rendered doorways: open, closed, and unknown whe
 
 TEST_CASE("corridor width and orientation from a rendered range panorama") {
   SyntheticCamera cam;
-  const StereoRangeSensor base(ideal_head(cam));
+  StereoRangeSensor base(ideal_head(cam));
   for (const double orientation : {0.0, 0.35}) {
     const double width = 1.8;
     const SyntheticScene scene = corridor_scene(width, orientation, 0.2);

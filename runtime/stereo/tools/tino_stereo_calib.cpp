@@ -127,7 +127,7 @@ int main(int argc, char** argv) {
       if (!cv::imwrite(undist_out, out)) throw std::runtime_error(fmt::format("cannot write '{}'", undist_out));
       fmt::print("wrote {}\n", undist_out);
     } else if (*rng) {
-      const StereoRangeSensor sensor(read_calibration(calib_path));
+      StereoRangeSensor sensor(read_calibration(calib_path));
       const auto reading = sensor.process(read_pair(range_pair));
       fmt::print("# column angle_rad distance_m x_m y_m (invalid readings omitted)\n");
       for (const auto& s : reading.range.samples)
