@@ -5,8 +5,8 @@
 # by hand (tests/generated), so that it cannot rot.
 find_package(CLI11 REQUIRED)
 
-# tino_add_patrol(<suffix> <folder with surveillance_activities.{hpp,cpp}>)
-function(tino_add_patrol suffix folder)
+# tino_add_patrol(<suffix> <label> <folder with surveillance_activities.{hpp,cpp}>)
+function(tino_add_patrol suffix label folder)
   add_library(tino_patrol${suffix} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/patrol/patrol.cpp
                                           ${folder}/surveillance_activities.cpp)
   target_include_directories(tino_patrol${suffix} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${folder})
@@ -17,12 +17,13 @@ function(tino_add_patrol suffix folder)
       SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/patrol/test_main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/patrol/patrol_test.cpp
       LIBS tino_patrol${suffix} fmt::fmt
       LABELS examples)
+    target_compile_definitions(tino_patrol${suffix}_tests PRIVATE TINO_PATROL_VARIANT="${label}")
   endif()
 endfunction()
 
 set(surveillance ${PROJECT_SOURCE_DIR}/generated/surveillance)
 if(EXISTS ${surveillance}/surveillance_activities.cpp)
-  tino_add_patrol("" ${surveillance})
+  tino_add_patrol("" "generated/surveillance" ${surveillance})
   add_executable(tino-patrol patrol/run_patrol.cpp)
   target_link_libraries(tino-patrol PRIVATE tino_patrol CLI11::CLI11 fmt::fmt)
 endif()
@@ -35,7 +36,7 @@ if(BUILD_TESTING AND TARGET tino_emit_thesis_fixture)
     COMMAND tino_emit_thesis_fixture ${fixture_root} surveillance
     DEPENDS tino_emit_thesis_fixture
     COMMENT "Emitting the thesis fixture surveillance for the examples")
-  tino_add_patrol(_fixture ${folder})
+  tino_add_patrol(_fixture "fixture surveillance" ${folder})
   add_executable(tino-patrol-fixture patrol/run_patrol.cpp)
   target_link_libraries(tino-patrol-fixture PRIVATE tino_patrol_fixture CLI11::CLI11 fmt::fmt)
 endif()

@@ -1,5 +1,6 @@
 // PATROL and LIGHTS_PATROL over the generated surveillance plans, in a
-// scripted world, for a bounded number of rounds.
+// scripted world, for a bounded number of rounds. TINO_PATROL_VARIANT names
+// the plans tested (generated/surveillance or the fixture).
 #include <doctest/doctest.h>
 
 #include <string>
@@ -53,7 +54,7 @@ const std::vector<std::string> lights{"COND_PLAN_FOR_LightRoom10Off", "COND_PLAN
 
 }  // namespace
 
-TEST_CASE("one round of PATROL with every door open enters every room in turn") {
+TEST_CASE(TINO_PATROL_VARIANT ": one round of PATROL with every door open enters every room in turn") {
   const auto script = all_doors_open();
   const auto patrol = run("PATROL", script, 1);
   CHECK(patrol.outcome == Outcome::succeeded);
@@ -66,7 +67,7 @@ TEST_CASE("one round of PATROL with every door open enters every room in turn") 
   CHECK(doors[3] == "Door2");  // back in Room10
 }
 
-TEST_CASE("PATROL forever is stopped by the cycle budget after whole rounds") {
+TEST_CASE(TINO_PATROL_VARIANT ": PATROL forever is stopped by the cycle budget after whole rounds") {
   auto script = all_doors_open();
   const auto one_round = run("PATROL", script, 1);
   script.max_cycles = 2 * one_round.cycles + 1;
@@ -77,7 +78,7 @@ TEST_CASE("PATROL forever is stopped by the cycle budget after whole rounds") {
     CHECK(forever.trace[i].action == one_round.trace[i % one_round.trace.size()].action);
 }
 
-TEST_CASE("a closed door ends PATROL in failure, explained") {
+TEST_CASE(TINO_PATROL_VARIANT ": a closed door ends PATROL in failure, explained") {
   auto script = all_doors_open();
   script.world["OpenDoor3"] = false;  // Room11 cannot be entered
   const auto patrol = run("PATROL", script, 1);
@@ -86,7 +87,7 @@ TEST_CASE("a closed door ends PATROL in failure, explained") {
   CHECK(examples::explain_failure(patrol).find("Door") != std::string::npos);
 }
 
-TEST_CASE("LIGHTS_PATROL checks the four rooms and reports a light left on") {
+TEST_CASE(TINO_PATROL_VARIANT ": LIGHTS_PATROL checks the four rooms and reports a light left on") {
   auto script = all_doors_open();
   const auto dark = run("LIGHTS_PATROL", script, 1);
   CHECK(dark.outcome == Outcome::succeeded);

@@ -6,36 +6,51 @@
 # writes generated/.
 find_package(nlohmann_json 3.10 REQUIRED)
 
-# tino_add_generated_check(<test name> <kb> <folder> [DEPENDS <targets or files>])
-function(tino_add_generated_check name kb folder)
-  cmake_parse_arguments(G "" "" "DEPENDS" ${ARGN})
+# tino_add_generated_check(<test name> <label> <folder> <activities .cpp> <plans .json> <namespace>)
+function(tino_add_generated_check name label folder source json namespace)
+  get_filename_component(header ${source} NAME_WE)
   tino_add_test(${name}
-    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/generated_check.cpp
-            ${folder}/${kb}_activities.cpp
+    SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/generated_check.cpp ${source}
     LIBS tino_activity nlohmann_json::nlohmann_json fmt::fmt
     LABELS generated)
   target_include_directories(${name} PRIVATE ${folder})
   target_compile_options(${name} PRIVATE -Wall -Wextra -Werror)
-  string(MAKE_C_IDENTIFIER "${kb}" kb_id)
   target_compile_definitions(${name} PRIVATE
-    TINO_GENERATED_HEADER="${kb}_activities.hpp"
-    TINO_GENERATED_NAMESPACE=tino::generated::${kb_id}
-    TINO_GENERATED_JSON="${folder}/${kb}_plans.json")
-  if(G_DEPENDS)
-    add_dependencies(${name} ${G_DEPENDS})
-  endif()
+    TINO_GENERATED_HEADER="${header}.hpp"
+    TINO_GENERATED_NAMESPACE=${namespace}
+    TINO_GENERATED_JSON="${json}"
+    TINO_GENERATED_NAME="${label}")
 endfunction()
 
+# A folder of tinoc's output: one <kb>_activities.{hpp,cpp} and one <kb>_plans.json
+# (<kb> as tinoc spells it in file names); the namespace is read from the header.
 file(GLOB generated_folders LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/*)
 list(SORT generated_folders)
 foreach(folder IN LISTS generated_folders)
-  get_filename_component(kb ${folder} NAME)
-  if(IS_DIRECTORY ${folder} AND EXISTS ${folder}/${kb}_activities.cpp AND EXISTS ${folder}/${kb}_plans.json)
-    string(MAKE_C_IDENTIFIER "tino_generated_${kb}_check" check_name)
-    tino_add_generated_check(${check_name} ${kb} ${folder})
-  elseif(IS_DIRECTORY ${folder})
-    message(WARNING "generated/${kb}/ lacks ${kb}_activities.cpp or ${kb}_plans.json: not checked")
+  if(NOT IS_DIRECTORY ${folder})
+    continue()
   endif()
+  get_filename_component(kb ${folder} NAME)
+  file(GLOB sources CONFIGURE_DEPENDS ${folder}/*_activities.cpp)
+  file(GLOB plans CONFIGURE_DEPENDS ${folder}/*_plans.json)
+  list(LENGTH sources source_count)
+  list(LENGTH plans plan_count)
+  if(NOT source_count EQUAL 1 OR NOT plan_count EQUAL 1)
+    message(WARNING "generated/${kb}/ should hold one *_activities.cpp and one *_plans.json: not checked")
+    continue()
+  endif()
+  string(REGEX REPLACE "\\.cpp$" ".hpp" header "${sources}")
+  set(namespace "")
+  if(EXISTS ${header})
+    file(STRINGS ${header} namespace_line REGEX "^namespace tino::generated::[A-Za-z0-9_]+ {$" LIMIT_COUNT 1)
+    string(REGEX REPLACE "^namespace (tino::generated::[A-Za-z0-9_]+) {$" "\\1" namespace "${namespace_line}")
+  endif()
+  if(namespace STREQUAL "")
+    message(WARNING "generated/${kb}/: no header with `namespace tino::generated::<kb> {` next to ${sources}: not checked")
+    continue()
+  endif()
+  string(MAKE_C_IDENTIFIER "tino_generated_${kb}_check" check_name)
+  tino_add_generated_check(${check_name} generated/${kb} ${folder} ${sources} ${plans} ${namespace})
 endforeach()
 
 # Fixtures: the same check on emitter output for the thesis's plans.
@@ -49,5 +64,6 @@ foreach(kb office surveillance)
     COMMAND tino_emit_thesis_fixture ${fixture_root} ${kb}
     DEPENDS tino_emit_thesis_fixture
     COMMENT "Emitting the thesis fixture ${kb}")
-  tino_add_generated_check(tino_generated_fixture_${kb}_check ${kb} ${folder})
+  tino_add_generated_check(tino_generated_fixture_${kb}_check "fixture ${kb}" ${folder} ${folder}/${kb}_activities.cpp
+                           ${folder}/${kb}_plans.json tino::generated::${kb})
 endforeach()

@@ -3,7 +3,8 @@
 // as that row says, costs what it says, and starts the same behaviors in the
 // same order as a walk of the JSON's plan tree in that world. Built once per
 // folder with TINO_GENERATED_HEADER, TINO_GENERATED_NAMESPACE and
-// TINO_GENERATED_JSON defined.
+// TINO_GENERATED_JSON defined, and TINO_GENERATED_NAME (the folder) to name
+// the test cases.
 #include <doctest/doctest.h>
 
 #include <algorithm>
@@ -72,7 +73,7 @@ std::string describe(const std::map<std::string, bool>& world) {
 
 }  // namespace
 
-TEST_CASE("the registry lists exactly the JSON's activities") {
+TEST_CASE(TINO_GENERATED_NAME ": the registry lists exactly the JSON's activities") {
   const json doc = load_plans();
   std::vector<std::string> in_json;
   for (const auto& plan : doc.at("plans")) in_json.push_back(plan.at("activity"));
@@ -80,7 +81,7 @@ TEST_CASE("the registry lists exactly the JSON's activities") {
   CHECK(generated::activities().names() == in_json);
 }
 
-TEST_CASE("the summary of each plan agrees with its world table") {
+TEST_CASE(TINO_GENERATED_NAME ": the summary of each plan agrees with its world table") {
   const json doc = load_plans();  // (not `for (... : load_plans().at(...))`: that dangles)
   for (const auto& plan : doc.at("plans")) {
     INFO(plan.at("activity").get<std::string>());
@@ -102,7 +103,7 @@ TEST_CASE("the summary of each plan agrees with its world table") {
   }
 }
 
-TEST_CASE("every activity in every world: generated code, JSON tree and world table agree") {
+TEST_CASE(TINO_GENERATED_NAME ": every activity in every world: generated code, JSON tree and world table agree") {
   std::size_t runs = 0;
   const json doc = load_plans();
   for (const auto& plan : doc.at("plans")) {
