@@ -14,19 +14,19 @@ using activity::start;
 
 Activity PATROL(int rounds) {
   for (int round = 0; rounds == forever || round < rounds; ++round) {
-    co_await start(plans::COND_PLAN_FOR_Room11()).or_fail();
-    co_await start(plans::COND_PLAN_FOR_Room12()).or_fail();
-    co_await start(plans::COND_PLAN_FOR_Room13()).or_fail();
-    co_await start(plans::COND_PLAN_FOR_Room10()).or_fail();
+    co_await start(plans::COND_PLAN_FOR_Room11).or_fail();
+    co_await start(plans::COND_PLAN_FOR_Room12).or_fail();
+    co_await start(plans::COND_PLAN_FOR_Room13).or_fail();
+    co_await start(plans::COND_PLAN_FOR_Room10).or_fail();
   }
 }
 
 Activity LIGHTS_PATROL(int rounds) {
   for (int round = 0; rounds == forever || round < rounds; ++round) {
-    co_await start(plans::COND_PLAN_FOR_LightRoom10Off()).or_fail();
-    co_await start(plans::COND_PLAN_FOR_LightRoom11Off()).or_fail();
-    co_await start(plans::COND_PLAN_FOR_LightRoom12Off()).or_fail();
-    co_await start(plans::COND_PLAN_FOR_LightRoom13Off()).or_fail();
+    co_await start(plans::COND_PLAN_FOR_LightRoom10Off).or_fail();
+    co_await start(plans::COND_PLAN_FOR_LightRoom11Off).or_fail();
+    co_await start(plans::COND_PLAN_FOR_LightRoom12Off).or_fail();
+    co_await start(plans::COND_PLAN_FOR_LightRoom13Off).or_fail();
   }
 }
 

@@ -14,6 +14,7 @@
 //                                (a sensing behavior that does not succeed fails the activity)
 //   co_await start(b, noblock)   start b alongside and go on at once
 //   co_await start(act())        run another activity to its end, yield its Outcome
+//   co_await start(act)          the same, Colbert's `start act;`
 //   co_await fail()              end this activity in failure
 //
 // An Activity owns its coroutine frame (RAII); destroying an unfinished one
@@ -24,6 +25,7 @@
 #include <coroutine>
 #include <exception>
 #include <string_view>
+#include <type_traits>
 
 #include "activity/behavior.hpp"
 #include "activity/executor.hpp"
@@ -217,5 +219,18 @@ SenseBehavior sense(const Action& action, std::string_view proposition, Timeout 
 StartActivity start(Activity&& activity);
 NoblockActivity start(Activity&& activity, Noblock);
 inline FailAwaiter fail() { return {}; }
+
+// Colbert's `start COND_PLAN_FOR_Room11;`: an activity named by its function
+// (or any callable returning an Activity), made when started.
+template <class Factory>
+  requires std::is_invocable_r_v<Activity, Factory&>
+StartActivity start(Factory&& factory) {
+  return StartActivity{factory()};
+}
+template <class Factory>
+  requires std::is_invocable_r_v<Activity, Factory&>
+NoblockActivity start(Factory&& factory, Noblock) {
+  return NoblockActivity{factory()};
+}
 
 }  // namespace tino::activity

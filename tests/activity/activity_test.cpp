@@ -292,3 +292,17 @@ TEST_CASE("the documented goToRoom runs as the thesis describes it") {
   CHECK(lost.trace[1].outcome == Outcome::timed_out);
   CHECK(lost.trace[1].ended == 100);  // 10 s of 100 ms cycles
 }
+
+TEST_CASE("an activity can be started by naming its function, as in Colbert") {
+  auto by_name = []() -> Activity {
+    co_await start(three_in_a_row).or_fail();
+    const Outcome second = co_await start(branch_on_door);
+    if (!succeeded(second)) {
+      co_await start(named("Report"));
+    }
+  };
+  auto result = run(by_name(), {.world = {{"OpenDoor4", false}}});
+  CHECK(result.outcome == Outcome::succeeded);
+  CHECK(result.started() == Names{"FollowC1ToD4", "SenseOpenDoor4", "EnterD4", "FollowC1ToD4", "SenseOpenDoor4",
+                                  "FollowC1ToC5", "Report()"});
+}

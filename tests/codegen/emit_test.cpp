@@ -203,3 +203,24 @@ TEST_CASE("the JSON parses back with the plan's structure and world table") {
   collect(steps);
   CHECK(states.size() == 11);  // 8 actions and sensings, 2 SUCCESS leaves, 1 FAIL
 }
+
+TEST_CASE("long plans and deep branching emit in full") {
+  // A chain of 5000 actions, then 200 nested sensing actions each giving up on one side.
+  plan::Step tail = success();
+  for (int depth = 200; depth > 0; --depth) tail = sense_door(depth, std::move(tail), failure());
+  for (int i = 0; i < 5000; ++i) tail = follow(1, 'C', 5, std::move(tail));
+  plan::ConditionalPlan plan;
+  plan.kb_name = "long";
+  plan.goal_name = "Far";
+  plan.root = std::move(tail);
+
+  const auto files = codegen::emit_cpp_activities({plan});
+  CHECK(count(files.source_text, "co_await start(actions::FollowC1ToC5).or_fail();") == 5000);
+  CHECK(count(files.source_text, "co_await sense(actions::") == 200);
+  CHECK(count(files.source_text, "co_await fail();") == 200);
+  CHECK(count(codegen::emit_colbert({plan}), "start FAIL;") == 200);
+  const auto doc = nlohmann::json::parse(codegen::emit_plan_json({plan}));
+  CHECK(doc["plans"][0]["steps"].size() == 5001);
+  CHECK(count(codegen::emit_plan_dot(plan), " -> ") == 5000 + 2 * 200);
+  CHECK(count(codegen::render_plan_listing(plan), "FAIL") == 200);
+}
