@@ -224,3 +224,29 @@ TEST_CASE("long plans and deep branching emit in full") {
   CHECK(count(codegen::emit_plan_dot(plan), " -> ") == 5000 + 2 * 200);
   CHECK(count(codegen::render_plan_listing(plan), "FAIL") == 200);
 }
+
+TEST_CASE("the generated C++ is laid out as clang-format lays it out") {
+  if (std::system("clang-format --version >/dev/null 2>&1") != 0) {
+    MESSAGE("clang-format is not installed: skipped");
+    return;
+  }
+  auto plans = testing::surveillance_plans();
+  for (auto& plan : plans) plan.kb_name = "office";
+  for (auto plan : {testing::room12_from_corridor1(), testing::pkg_room12(), testing::light_room10_off()}) {
+    plan.goal_name += "_again";
+    plans.push_back(plan);
+  }
+  const auto files = codegen::emit_cpp_activities(plans);
+  const auto dir = scratch_dir("format");
+  for (const auto& [name, text] : {std::pair{files.header_name, files.header_text}, std::pair{files.source_name, files.source_text}}) {
+    const auto file = dir / name;
+    std::ofstream{file} << text;
+    const auto formatted = dir / (name + ".formatted");
+    const auto command = fmt::format(R"(clang-format --style="{{BasedOnStyle: Google, ColumnLimit: 120}}" '{}' > '{}')",
+                                     file.string(), formatted.string());
+    REQUIRE(std::system(command.c_str()) == 0);
+    std::stringstream again;
+    again << std::ifstream{formatted}.rdbuf();
+    CHECK_MESSAGE(again.str() == text, name, " changes under clang-format");
+  }
+}
