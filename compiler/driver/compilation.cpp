@@ -71,6 +71,36 @@ std::optional<kb::Expr> Compilation::resolve_expression(const std::string& origi
   return kb::resolve_expression(*model_, *parsed, *diagnostics_);
 }
 
+std::optional<std::vector<kb::Expr>> Compilation::resolve_goal(const std::string& origin, const std::string& text) {
+  // Split at top-level disjunction symbols; the parts are ordinary expressions.
+  std::vector<std::string> parts(1);
+  int depth = 0;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    char c = text[i];
+    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
+    auto at = [&](std::string_view word) { return text.compare(i, word.size(), word) == 0; };
+    std::size_t skip = 0;
+    if (depth == 0) {
+      if (at("⊔")) skip = std::string_view("⊔").size();
+      else if (c == '|') skip = 1;
+      else if (at(" or ")) skip = 4;
+    }
+    if (skip > 0) {
+      parts.emplace_back();
+      i += skip - 1;
+    } else {
+      parts.back() += c;
+    }
+  }
+  std::vector<kb::Expr> alternatives;
+  for (const std::string& part : parts) {
+    auto expr = resolve_expression(origin, part);
+    if (!expr) return std::nullopt;
+    alternatives.push_back(std::move(*expr));
+  }
+  return alternatives;
+}
+
 bool Compilation::make_foe(const std::optional<kb::Expr>& init_override, bool build_whole, std::size_t max_states) {
   const std::optional<kb::Expr>& init = init_override ? init_override : model_->init;
   if (!init) {

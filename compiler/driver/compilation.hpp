@@ -36,6 +36,10 @@ class Compilation {
   bool reason();
   // A concept expression from the command line, resolved against the KB.
   std::optional<kb::Expr> resolve_expression(const std::string& origin, const std::string& text);
+  // A goal: a concept expression, or several joined by `⊔` (`or`, `|`) at the
+  // top level, reached when one of them is known (`OpenDoor4 ⊔ ClosedDoor4`:
+  // know whether Door4 is open, semantics.md section 4).
+  std::optional<std::vector<kb::Expr>> resolve_goal(const std::string& origin, const std::string& text);
   // Creates the FOE rooted at `init` (the KB's init unless overridden);
   // `build_whole` expands all of it.
   bool make_foe(const std::optional<kb::Expr>& init_override, bool build_whole, std::size_t max_states);

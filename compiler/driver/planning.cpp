@@ -46,12 +46,17 @@ std::string PlanningStage::derive_name(const GoalRequest& request, const kb::Exp
   reasoner::Reasoner& reasoner = compilation_.reasoner();
   const reasoner::NormalForm& initial = reasoner.store().get(reasoner.normalize(init));
   std::vector<std::string> parts;
-  for (kb::ConceptId c : request.goal.atoms) {
-    if (!initial.contains(c)) parts.push_back(compilation_.model().concept_name(c));
+  for (const kb::Expr& alternative : request.goal) {
+    for (kb::ConceptId c : alternative.atoms) {
+      if (!initial.contains(c)) parts.push_back(compilation_.model().concept_name(c));
+    }
   }
   if (parts.empty()) {
-    for (kb::ConceptId c : request.goal.atoms) parts.push_back(compilation_.model().concept_name(c));
+    for (const kb::Expr& alternative : request.goal) {
+      for (kb::ConceptId c : alternative.atoms) parts.push_back(compilation_.model().concept_name(c));
+    }
   }
+  if (request.goal.size() > 1) return fmt::format("Know_{}", fmt::join(parts, "_or_"));
   if (parts.empty()) parts.push_back("Goal");
   return fmt::format("{}", fmt::join(parts, "_"));
 }
@@ -67,11 +72,11 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
   plan_request.goal_name = request.name;
   plan_request.goal_text = request.goal_text;
   plan_request.init_text = request.from ? request.from_text : kb::to_string(compilation_.model(), init);
-  plan_request.goal = reasoner.normalize(request.goal);
+  for (const kb::Expr& alternative : request.goal) plan_request.goals.push_back(reasoner.normalize(alternative));
   plan_request.init = reasoner.store().get(reasoner.normalize(init));
 
   foe::Foe foe(reasoner, plan_request.init, max_states);
-  planner::Planner search(foe, plan_request.goal, *worlds_);
+  planner::Planner search(foe, plan_request.goals, *worlds_);
   planner::Value value;
   std::optional<planner::PlanTree> tree = foe.problem() ? std::nullopt : search.plan(0, value);
   if (!tree) {
@@ -93,7 +98,7 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
     return std::nullopt;
   }
   if (value.success <= 0) {
-    explain_no_plan(request, foe, plan_request.goal);
+    explain_no_plan(request, foe, plan_request.goals);
     return std::nullopt;
   }
 
@@ -106,9 +111,13 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
   // The search's own figures and the validation's must agree.
   if (std::abs(planned.plan.success_probability - value.success) > 1e-6 ||
       std::abs(planned.plan.expected_cost - value.expected_cost) > 1e-6) {
-    diagnostics.error(fmt::format("internal: for `{}` the search promised success {} and cost {}, validation found {} and {}",
+    Diagnostic& d = diagnostics.error(fmt::format("internal: for `{}` the search promised success {} and cost {}, validation found {} and {}",
                                   request.goal_text, value.success, value.expected_cost,
                                   planned.plan.success_probability, planned.plan.expected_cost));
+    for (const plan::WorldOutcome& row : planned.plan.worlds) {
+      d.notes.push_back({fmt::format("{}: {} at cost {}", planner::describe_world(row.world), row.success ? "success" : "FAIL", row.cost), std::nullopt});
+    }
+    d.notes.push_back({"plan: " + plan_outline(planned.plan.root), std::nullopt});
     return std::nullopt;
   }
   planned.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -137,17 +146,21 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
 
 // Says which part of the goal is never known, and where the parts that are
 // known can be reached (the whole FOE from this initial state is built).
-void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, reasoner::NfId goal) {
+void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, const std::vector<reasoner::NfId>& goals) {
   DiagnosticEngine& diagnostics = compilation_.diagnostics();
   const kb::Model& model = compilation_.model();
-  Diagnostic& d = diagnostics.error(fmt::format("no plan reaches `{}`", request.goal_text), request.goal.loc);
+  Diagnostic& d = diagnostics.error(fmt::format("no plan reaches `{}`", request.goal_text), request.goal.front().loc);
   if (!foe.build_all()) {
     d.notes.push_back({"the FOE from this initial state could not be built completely", std::nullopt});
     return;
   }
   reasoner::Reasoner& reasoner = foe.reasoner();
-  const reasoner::NormalForm& wanted = reasoner.store().get(goal);
-  for (kb::ConceptId c : wanted.atoms) {
+  std::vector<kb::ConceptId> wanted;
+  for (reasoner::NfId goal : goals) {
+    const auto& atoms = reasoner.store().get(goal).atoms;
+    wanted.insert(wanted.end(), atoms.begin(), atoms.end());
+  }
+  for (kb::ConceptId c : wanted) {
     std::vector<std::string> knowing;
     for (foe::StateId id = 0; id < foe.size(); ++id) {
       if (reasoner.store().get(foe.state(id).knowledge.description).contains(c)) knowing.push_back(foe::Foe::state_name(id));
@@ -161,6 +174,17 @@ void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, r
     }
   }
   d.notes.push_back({fmt::format("no reachable state knows all of the goal ({} states explored)", foe.size()), std::nullopt});
+}
+
+std::string plan_outline(const plan::Step& step) {
+  switch (step.kind) {
+    case plan::Step::Kind::success: return "SUCCESS";
+    case plan::Step::Kind::fail: return "FAIL";
+    case plan::Step::Kind::action: return step.action + "; " + plan_outline(step.next.front());
+    case plan::Step::Kind::sense:
+      return fmt::format("{}? ({}) : ({})", step.action, plan_outline(step.next[0]), plan_outline(step.next[1]));
+  }
+  return "";
 }
 
 std::string plan_summary(const PlannedGoal& planned) {

@@ -17,7 +17,7 @@ namespace tino::driver {
 // state (`--task Room10:Room11`, `goal Room11 from Room10;`).
 struct GoalRequest {
   std::string name;                 // activity suffix; derived when empty
-  kb::Expr goal;
+  std::vector<kb::Expr> goal;       // alternatives: reached when one of them is known
   std::optional<kb::Expr> from;     // the KB's (or --init's) initial state when empty
   std::string goal_text, from_text;
 };
@@ -48,7 +48,7 @@ class PlanningStage {
   std::optional<PlannedGoal> plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy,
                                       std::size_t max_states);
   std::string derive_name(const GoalRequest& request, const kb::Expr& init);
-  void explain_no_plan(const GoalRequest& request, foe::Foe& foe, reasoner::NfId goal);
+  void explain_no_plan(const GoalRequest& request, foe::Foe& foe, const std::vector<reasoner::NfId>& goals);
 
   Compilation& compilation_;
   std::string kb_name_, kb_path_;
@@ -58,5 +58,8 @@ class PlanningStage {
 // The listing tinoc prints for a plan's numbers: kind, probability, the
 // worlds it fails in, costs.
 std::string plan_summary(const PlannedGoal& planned);
+
+// A one-line outline of a plan tree: `A; S? (B; SUCCESS) : (FAIL)`.
+std::string plan_outline(const plan::Step& step);
 
 }  // namespace tino::driver

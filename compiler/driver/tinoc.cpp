@@ -63,24 +63,28 @@ void print_stats(Compilation& compilation) {
 // goals the KB files named on the command line declare.
 std::optional<std::vector<driver::GoalRequest>> goal_requests(Compilation& compilation, const Options& options) {
   std::vector<driver::GoalRequest> requests;
-  auto resolve = [&](const std::string& text) { return compilation.resolve_expression("<command line>", text); };
+  const std::string origin = "<command line>";
+  auto goal_text = [&](const std::vector<kb::Expr>& alternatives) {
+    std::vector<std::string> parts;
+    for (const kb::Expr& e : alternatives) parts.push_back(kb::to_string(compilation.model(), e));
+    return fmt::format("{}", fmt::join(parts, " ⊔ "));
+  };
   for (const std::string& text : options.goals) {
-    auto goal = resolve(text);
+    auto goal = compilation.resolve_goal(origin, text);
     if (!goal) return std::nullopt;
-    requests.push_back({"", *goal, std::nullopt, kb::to_string(compilation.model(), *goal), ""});
+    requests.push_back({"", *goal, std::nullopt, goal_text(*goal), ""});
   }
   for (const std::string& task : options.tasks) {
     auto colon = task.find(':');
-    auto from = resolve(task.substr(0, colon));
-    auto goal = resolve(task.substr(colon + 1));
+    auto from = compilation.resolve_expression(origin, task.substr(0, colon));
+    auto goal = compilation.resolve_goal(origin, task.substr(colon + 1));
     if (!from || !goal) return std::nullopt;
-    requests.push_back({"", *goal, *from, kb::to_string(compilation.model(), *goal),
-                        kb::to_string(compilation.model(), *from)});
+    requests.push_back({"", *goal, *from, goal_text(*goal), kb::to_string(compilation.model(), *from)});
   }
   if (!requests.empty()) return requests;
   for (const kb::Goal& goal : compilation.model().goals) {
     if (!compilation.is_main_file(goal.loc.file)) continue;  // an included KB's goals are its own
-    requests.push_back({goal.name, goal.goal, goal.from, goal.text, goal.from_text});
+    requests.push_back({goal.name, {goal.goal}, goal.from, goal.text, goal.from_text});
   }
   return requests;
 }
@@ -150,7 +154,6 @@ int run(const Options& options) {
     std::vector<driver::PlannedGoal> planned = stage.run(*requests, init, policy, options.max_states);
     if (compilation.diagnostics().has_errors()) return finish(compilation, driver::exit_input_error);
     for (const driver::PlannedGoal& p : planned) {
-      std::cout << fmt::format("COND_PLAN_FOR_{}: {} from {}\n", p.plan.goal_name, p.plan.goal_text, p.plan.init_text);
       std::cout << codegen::render_plan_listing(p.plan) << driver::plan_summary(p);
       if (options.validate) print_validation(p.plan);
       std::cout << "\n";
@@ -169,7 +172,7 @@ int run(const Options& options) {
     compilation.warn_unused_actions();
     foe::OutputOptions output{options.kb_paths.front(), std::nullopt, {}};
     if (!requests->empty() && !requests->front().from) {
-      output.goal = compilation.reasoner().normalize(requests->front().goal);
+      output.goal = compilation.reasoner().normalize(requests->front().goal.front());
       output.goal_text = requests->front().goal_text;
     }
     driver::OutputFiles files(".");

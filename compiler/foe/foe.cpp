@@ -79,7 +79,7 @@ bool Foe::build_all(ExpansionOrder order, std::uint64_t seed) {
   std::vector<bool> queued(1, true);
   std::mt19937_64 random(seed);
   while (!active.empty()) {
-    StateId id;
+    StateId id = 0;
     switch (order) {
       case ExpansionOrder::breadth_first:
         id = active.front();

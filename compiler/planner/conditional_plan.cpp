@@ -93,7 +93,9 @@ std::optional<std::string> validate(plan::ConditionalPlan& plan, const PlanReque
       step = next;
     }
     bool success = step->kind == plan::Step::Kind::success;
-    if (success && !reasoner.knows(state, request.goal) && !problem) {
+    bool reached = std::any_of(request.goals.begin(), request.goals.end(),
+                               [&](reasoner::NfId g) { return reasoner.knows(state, g); });
+    if (success && !reached && !problem) {
       problem = fmt::format("the plan ends in SUCCESS where the goal is not known ({})", describe_world(world));
     }
     plan.worlds.push_back({std::move(world), success, cost, probability});

@@ -17,7 +17,7 @@ namespace tino::planner {
 struct PlanRequest {
   std::string kb_name, kb_path;
   std::string goal_name, goal_text, init_text;
-  reasoner::NfId goal = 0;
+  std::vector<reasoner::NfId> goals;  // reached when one of them is known
   reasoner::NormalForm init;  // seed of the initial state
 };
 

@@ -30,8 +30,8 @@ std::size_t Planner::KeyHash::operator()(const Key& key) const noexcept {
   return h;
 }
 
-Planner::Planner(foe::Foe& foe, reasoner::NfId goal, const WorldModel& worlds)
-    : foe_(foe), goal_(goal), worlds_(worlds) {
+Planner::Planner(foe::Foe& foe, std::vector<reasoner::NfId> goals, const WorldModel& worlds)
+    : foe_(foe), goals_(std::move(goals)), worlds_(worlds) {
   const kb::Model& model = foe.reasoner().model();
   proposition_of_concept_.resize(model.concepts.size());
   for (PropositionId p = 0; p < worlds.size(); ++p) {
@@ -86,7 +86,7 @@ const Planner::Decision* Planner::solve(foe::StateId start, const Observations& 
       return nullptr;
     }
     const foe::State& state = foe_.state(at);
-    if (foe_.reasoner().knows(state.knowledge, goal_)) {
+    if (std::any_of(goals_.begin(), goals_.end(), [&](reasoner::NfId g) { return foe_.reasoner().knows(state.knowledge, g); })) {
       Decision goal;
       goal.kind = Decision::Kind::goal;
       goal.value = {1, cost, cost};

@@ -49,7 +49,9 @@ struct PlannerStats {
 
 class Planner {
  public:
-  Planner(foe::Foe& foe, reasoner::NfId goal, const WorldModel& worlds);
+  // The goal is reached in a state that knows one of `goals` (a disjunction
+  // of conjunctions: `OpenDoor4 ⊔ ClosedDoor4` is "know whether Door4 is open").
+  Planner(foe::Foe& foe, std::vector<reasoner::NfId> goals, const WorldModel& worlds);
 
   // The best plan from `start`, or nothing when the FOE failed (clash, state
   // limit: see foe.problem()).
@@ -78,7 +80,7 @@ class Planner {
   PlanTree build(foe::StateId state, const Observations& observed);
 
   foe::Foe& foe_;
-  reasoner::NfId goal_;
+  std::vector<reasoner::NfId> goals_;
   const WorldModel& worlds_;
   std::vector<std::optional<PropositionId>> proposition_of_concept_;
   std::unordered_map<Key, Decision, KeyHash> memo_;

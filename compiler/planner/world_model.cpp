@@ -97,14 +97,18 @@ const std::string& WorldModel::name(PropositionId p) const { return model_.conce
 double WorldModel::weight(const Component& component, const Observations& observed,
                           std::optional<std::pair<PropositionId, bool>> extra) const {
   std::uint32_t mask = 0, values = 0;
+  bool contradictory = false;
   auto constrain = [&](PropositionId p, bool value) {
     const Proposition& prop = propositions_[p];
     if (&components_[prop.component] != &component) return;
-    mask |= 1U << prop.index_in_component;
-    if (value) values |= 1U << prop.index_in_component;
+    std::uint32_t bit = 1U << prop.index_in_component;
+    if ((mask & bit) && ((values & bit) != 0) != value) contradictory = true;
+    mask |= bit;
+    if (value) values |= bit;
   };
   for (const auto& [p, value] : observed) constrain(p, value);
   if (extra) constrain(extra->first, extra->second);
+  if (contradictory) return 0.0;
   double total = 0;
   for (const auto& [bits, w] : component.worlds) {
     if ((bits & mask) == values) total += w;
@@ -113,13 +117,11 @@ double WorldModel::weight(const Component& component, const Observations& observ
 }
 
 double WorldModel::probability_true(PropositionId p, const Observations& observed) const {
-  const Component& component = components_[propositions_[p].component];
-  if (component.members.size() == 1) {
-    for (const auto& [q, value] : observed) {
-      if (q == p) return value ? 1.0 : 0.0;
-    }
-    return propositions_[p].prior;
+  for (const auto& [q, value] : observed) {
+    if (q == p) return value ? 1.0 : 0.0;
   }
+  const Component& component = components_[propositions_[p].component];
+  if (component.members.size() == 1) return propositions_[p].prior;
   double all = weight(component, observed, std::nullopt);
   if (all <= 0) return 0.0;  // the observations themselves are impossible
   return weight(component, observed, std::pair{p, true}) / all;

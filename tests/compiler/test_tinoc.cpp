@@ -1,0 +1,152 @@
+// tinoc as a user runs it: exit codes, diagnostics on standard error, output
+// files, and generated/ kept up to date with the KBs.
+
+#include <doctest/doctest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <sys/wait.h>
+
+#include "compile_helpers.hpp"
+
+using tino::test::contains;
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Run {
+  int status = -1;
+  std::string out;  // standard output and standard error together
+};
+
+Run tinoc(const std::string& arguments) {
+  std::string command = std::string(TINOC_PATH) + " " + arguments + " 2>&1";
+  Run run;
+  FILE* pipe = popen(command.c_str(), "r");
+  REQUIRE(pipe);
+  std::array<char, 4096> buffer{};
+  while (std::size_t n = std::fread(buffer.data(), 1, buffer.size(), pipe)) run.out.append(buffer.data(), n);
+  int status = pclose(pipe);
+  run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return run;
+}
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+fs::path fresh_directory(const std::string& name) {
+  fs::path dir = fs::temp_directory_path() / ("tino-tinoc-test-" + name);
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("exit codes: 0 on success, 1 on a diagnosed input error, 2 on a usage error") {
+  fs::path dir = fresh_directory("codes");
+  CHECK(tinoc("kb/office.kb --goal Room12 -o " + dir.string()).status == 0);
+  CHECK(tinoc("kb/office.kb --check").status == 0);
+  CHECK(tinoc("--version").status == 0);
+  CHECK(tinoc("--help").status == 0);
+  CHECK(tinoc("").status == 2);                                // no KB
+  CHECK(tinoc("kb/office.kb --max-states 0").status == 2);     // not a positive number
+  CHECK(tinoc("kb/office.kb --no-such-option").status == 2);
+  CHECK(tinoc("kb/office.kb --task Room12").status == 2);      // FROM:GOAL
+  CHECK(tinoc("kb/office.kb --strong --weak").status == 2);
+  CHECK(tinoc("kb/no-such.kb").status == 1);
+  CHECK(tinoc("kb/two-doors.kb --strong -o " + dir.string()).status == 1);
+  CHECK(tinoc("kb/office.kb --goal Coridor1 -o " + dir.string()).status == 1);
+  CHECK(tinoc("kb/office.kb --max-states 5 --dot " + (dir / "foe.dot").string()).status == 1);
+}
+
+TEST_CASE("a goal given on the command line is checked like the KB, caret and all") {
+  Run run = tinoc("kb/office.kb --goal 'Room12 ⊓ Coridor1' --check");
+  CHECK(run.status == 1);
+  CHECK(contains(run.out, "error: unknown concept `Coridor1`\n  --> <command line>:1:10\n"));
+  CHECK(contains(run.out, "1 | Room12 ⊓ Coridor1\n  |          ^^^^^^^^"));
+  CHECK(contains(run.out, "help: did you mean `Corridor1`?"));
+}
+
+TEST_CASE("the KB can come from standard input") {
+  Run run = tinoc("- --check < kb/two-doors.kb");
+  CHECK(run.status == 0);
+  Run bad = tinoc("- --check < tests/compiler/data/bad-stdin.kb");
+  CHECK(bad.status == 1);
+  CHECK(contains(bad.out, "<stdin>:1:"));
+}
+
+TEST_CASE("tinoc prints the plan, its kind, probability, failing worlds and costs") {
+  fs::path dir = fresh_directory("print");
+  Run run = tinoc("kb/office.kb --goal Room12 --validate -o " + dir.string());
+  REQUIRE(run.status == 0);
+  CHECK(contains(run.out, "COND_PLAN_FOR_Room12: goal Room12 from Corridor1\n  FollowC1ToD4\n  SenseOpenDoor4\n"));
+  CHECK(contains(run.out, "kind: weak\nsuccess probability: 0.75\nfails when: OpenDoor4 = false, OpenDoor8 = false\n"
+                          "expected cost: 4.75\nworst-case cost: 7\n"));
+  CHECK(contains(run.out, "warning: the plan for `Room12` is weak"));
+  // The validation table: four worlds, the probabilities add up to one.
+  CHECK(contains(run.out, "OpenDoor4=F OpenDoor8=F"));
+  CHECK(contains(run.out, "FAIL    cost 6"));
+  CHECK(fs::exists(dir / "office_activities.hpp"));
+  CHECK(fs::exists(dir / "office_activities.cpp"));
+  CHECK(fs::exists(dir / "office_plans.json"));
+}
+
+TEST_CASE("several goals and tasks in one call, one activity each, repeated names suffixed") {
+  fs::path dir = fresh_directory("tasks");
+  Run run = tinoc("kb/office.kb --goal Room11 --goal Room12 --task Room10:Room11 --emit colbert -o " + dir.string());
+  REQUIRE(run.status == 0);
+  std::string colbert = read(dir / "office.colbert");
+  CHECK(contains(colbert, "act COND_PLAN_FOR_Room11()"));
+  CHECK(contains(colbert, "act COND_PLAN_FOR_Room12()"));
+  CHECK(contains(colbert, "act COND_PLAN_FOR_Room11_2()"));
+}
+
+TEST_CASE("a failed run leaves no output file behind") {
+  fs::path dir = fresh_directory("partial");
+  Run run = tinoc("kb/two-doors.kb --strong -o " + dir.string() + " --dot " + (dir / "foe.dot").string());
+  CHECK(run.status == 1);
+  CHECK(fs::is_empty(dir));
+}
+
+TEST_CASE("--dot and --json write the FOE; --stats counts it") {
+  fs::path dir = fresh_directory("foe");
+  Run run = tinoc("kb/two-doors.kb --dot " + (dir / "foe.dot").string() + " --json " + (dir / "foe.json").string() +
+                  " --stats -o " + dir.string());
+  REQUIRE(run.status == 0);
+  CHECK(contains(run.out, "states: 20\nedges: 36\n"));
+  CHECK(contains(read(dir / "foe.dot"), "digraph FOE {"));
+  CHECK(contains(read(dir / "foe.json"), "\"format\": \"tino-foe\""));
+}
+
+// generated/<name>/ holds what `tinoc kb/<name>.kb --weak --emit colbert -o
+// generated/<name>` writes (scripts/regenerate.sh); it must be up to date.
+TEST_CASE("generated/ is what tinoc generates from kb/ today") {
+  fs::path root = TINO_SOURCE_DIR;
+  int checked = 0;
+  for (const auto& entry : fs::directory_iterator(root / "generated")) {
+    if (!entry.is_directory()) continue;
+    std::string name = entry.path().filename().string();
+    fs::path dir = fresh_directory("regen-" + name);
+    Run run = tinoc("kb/" + name + ".kb --weak --emit colbert -o " + dir.string());
+    REQUIRE_MESSAGE(run.status == 0, run.out);
+    for (const auto& file : fs::directory_iterator(entry.path())) {
+      if (file.path().filename() == "README.md") continue;
+      CHECK_MESSAGE(fs::exists(dir / file.path().filename()), file.path().string() << " is no longer generated");
+      CHECK_MESSAGE(read(file.path()) == read(dir / file.path().filename()),
+                    file.path().string() << " is out of date: run scripts/regenerate.sh");
+    }
+    for (const auto& file : fs::directory_iterator(dir)) {
+      CHECK_MESSAGE(fs::exists(entry.path() / file.path().filename()), file.path().filename().string() << " is not checked in");
+    }
+    ++checked;
+  }
+  CHECK(checked >= 5);
+}
