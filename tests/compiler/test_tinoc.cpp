@@ -80,7 +80,7 @@ TEST_CASE("the KB can come from standard input") {
   CHECK(run.status == 0);
   Run bad = tinoc("- --check < tests/compiler/data/bad-stdin.kb");
   CHECK(bad.status == 1);
-  CHECK(contains(bad.out, "<stdin>:1:"));
+  CHECK(contains(bad.out, "error: unknown action or role `Missing`\n  --> <stdin>:2:8\n"));
 }
 
 TEST_CASE("tinoc prints the plan, its kind, probability, failing worlds and costs") {
