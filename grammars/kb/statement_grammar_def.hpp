@@ -44,9 +44,13 @@ auto const disjoint_names_def =
     concept_after_comma[push] > *(',' > concept_after_comma[push]);
 auto const role_names_def =
     identifier[push] > *(',' > named<ast::Identifier>("a role name after `,`", identifier)[push]);
-auto const persisting_names_def = identifier[push] > *(',' > concept_after_comma[push]);
+// `through` and `in` are not reserved, but right after a `,` in these lists
+// they are the list's forgotten end, not a name.
+auto const persisting_names_def =
+    identifier[push] >
+    *(',' > named<ast::Identifier>("a concept name after `,`", !kw("through") >> identifier)[push]);
 auto const variables_def =
-    identifier[push] > *(',' > named<ast::Identifier>("a variable name after `,`", identifier)[push]);
+    identifier[push] > *(',' > named<ast::Identifier>("a variable name after `,`", !kw("in") >> identifier)[push]);
 
 // ---- declarations --------------------------------------------------------------
 

@@ -119,6 +119,17 @@ std::string_view token_before(char const* begin, char const* end_of_token) {
   return before.substr(start);
 }
 
+// The first word of the statement that contains `at`: the word after the
+// closest `;`, `{` or `}` before it (comments are not looked at).
+std::string_view statement_keyword(char const* begin, char const* at) {
+  char const* start = at;
+  while (start > begin && start[-1] != ';' && start[-1] != '{' && start[-1] != '}') --start;
+  start = skip_blank(start, at);
+  char const* stop = start;
+  while (stop < at && is_ident_char(*stop)) ++stop;
+  return {start, static_cast<std::size_t>(stop - start)};
+}
+
 void replace_all(std::string& text, std::string_view from, std::string_view to) {
   for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
     text.replace(at, from.size(), to);
@@ -214,7 +225,20 @@ void report_expected(ParseState& state, char const* where, std::string_view whic
   if (expected.starts_with("`;`") || expected.starts_with("`\"`")) {
     // Like Clang: a missing `;` (or closing quote) is shown right after the
     // token it should follow, not at the start of the next line.
-    state.diagnostics.error(std::move(message), state.loc(previous_end, previous_end));
+    Diagnostic& d = state.diagnostics.error(std::move(message), state.loc(previous_end, previous_end));
+    if (next_token == "+" || next_token == "-" || next_token == "⁺" || next_token == "⁻") {
+      d.notes.push_back({fmt::format("help: write a sensing outcome right after the action's name, without a "
+                                     "space: `{}{}`",
+                                     previous, next_token),
+                         std::nullopt});
+    }
+    std::string_view keyword = statement_keyword(state.begin, where);
+    if ((keyword == "moving" || keyword == "sensing") &&
+        (next_token == "=" || next_token == "cost" || next_token == "prior")) {
+      d.notes.push_back({"help: the optional parts of an action come in this order: `= Behavior(...)`, "
+                         "`cost N`, `prior P` (sensing only)",
+                         std::nullopt});
+    }
     return;
   }
   if (is_reserved_word(next_token) && (expected.starts_with("a ") || expected.starts_with("an "))) {

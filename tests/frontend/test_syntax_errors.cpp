@@ -81,6 +81,27 @@ TEST_CASE("a misspelt statement keyword gets a hint") {
   CHECK(parse("Corridor1;")->diagnostics.diagnostics().at(0).notes.empty());
 }
 
+TEST_CASE("hints for a spaced sensing outcome, action parts out of order, a list ended by a comma") {
+  auto p = parse("A ↦ ∃ₖ SenseOpenDoor4 +;\nsensing S senses P / N cost 1 prior 0.5 = B(x);\nA ≤ B cost 1;");
+  CHECK(p->messages() == std::vector<std::string>{
+                             "1:22: expected `;` after the statement",
+                             "2:40: expected `;` after the statement",
+                             "3:6: expected `;` after the statement",
+                         });
+  const auto& d = p->diagnostics.diagnostics();
+  REQUIRE(d.size() == 3);
+  REQUIRE(d[0].notes.size() == 1);
+  CHECK(d[0].notes[0].message ==
+        "help: write a sensing outcome right after the action's name, without a space: `SenseOpenDoor4+`");
+  REQUIRE(d[1].notes.size() == 1);
+  CHECK(d[1].notes[0].message ==
+        "help: the optional parts of an action come in this order: `= Behavior(...)`, `cost N`, `prior P` "
+        "(sensing only)");
+  CHECK(d[2].notes.empty());
+  CHECK(errors_of("persist A, through M;") == std::vector<std::string>{"1:12: expected a concept name after `,`"});
+  CHECK(errors_of("for X, in 1 { A ≤ B; }") == std::vector<std::string>{"1:8: expected a variable name after `,`"});
+}
+
 TEST_CASE("reserved words are not names") {
   CHECK(errors_of("concept role;") ==
         std::vector<std::string>{"1:9: expected a concept name after `concept`, but `role` is a reserved word"});
