@@ -1,5 +1,6 @@
 #include "stereo/calibration_file.hpp"
 
+#include <cmath>
 #include <fmt/format.h>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -15,24 +16,49 @@ json lens_json(const LensParams& l) {
   return {{"k1", l.k1}, {"ox", l.ox}, {"oy", l.oy}, {"width", l.width}, {"height", l.height}};
 }
 
-template <class T>
-T field(const json& j, const char* key, const std::string& where) {
+const json& member(const json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key))
     throw std::runtime_error(fmt::format("calibration: missing '{}{}'", where, key));
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw std::runtime_error(fmt::format("calibration: '{}{}' has the wrong type", where, key));
-  }
+  return j.at(key);
+}
+
+// Numbers are range-checked here: converting an out-of-range double to int or
+// float is undefined behaviour, and a calibration file is user input.
+double number(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (!v.is_number()) throw std::runtime_error(fmt::format("calibration: '{}{}' must be a number", where, key));
+  const double d = v.get<double>();
+  if (!std::isfinite(d) || std::abs(d) > 1e9)
+    throw std::runtime_error(fmt::format("calibration: '{}{}' is out of range", where, key));
+  return d;
+}
+
+int integer(const json& j, const char* key, const std::string& where) {
+  const double d = number(j, key, where);
+  if (d != std::floor(d) || std::abs(d) > 1e6)
+    throw std::runtime_error(fmt::format("calibration: '{}{}' must be an integer below 1e6", where, key));
+  return static_cast<int>(d);
+}
+
+std::string text(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (!v.is_string()) throw std::runtime_error(fmt::format("calibration: '{}{}' must be a string", where, key));
+  return v.get<std::string>();
+}
+
+const json& object(const json& j, const char* key, const std::string& where) {
+  const json& v = member(j, key, where);
+  if (!v.is_object()) throw std::runtime_error(fmt::format("calibration: '{}{}' must be an object", where, key));
+  return v;
 }
 
 LensParams lens_from(const json& j, const std::string& where) {
   LensParams l;
-  l.k1 = field<double>(j, "k1", where);
-  l.ox = field<double>(j, "ox", where);
-  l.oy = field<double>(j, "oy", where);
-  l.width = field<int>(j, "width", where);
-  l.height = field<int>(j, "height", where);
+  l.k1 = number(j, "k1", where);
+  l.ox = number(j, "ox", where);
+  l.oy = number(j, "oy", where);
+  l.width = integer(j, "width", where);
+  l.height = integer(j, "height", where);
   if (l.width <= 0 || l.height <= 0)
     throw std::runtime_error(fmt::format("calibration: '{}width/height' must be positive", where));
   return l;
@@ -70,58 +96,58 @@ std::string to_json(const StereoCalibration& c) {
   return j.dump(2) + "\n";
 }
 
-StereoCalibration calibration_from_json(const std::string& text) {
+StereoCalibration calibration_from_json(const std::string& input) {
   json j;
   try {
-    j = json::parse(text);
+    j = json::parse(input);
   } catch (const json::parse_error& e) {
     throw std::runtime_error(fmt::format("calibration: not JSON: {}", e.what()));
   }
-  if (field<std::string>(j, "format", "") != "tino-stereo-calibration")
+  if (text(j, "format", "") != "tino-stereo-calibration")
     throw std::runtime_error("calibration: 'format' is not \"tino-stereo-calibration\"");
-  if (const int v = field<int>(j, "version", ""); v != 1)
+  if (const int v = integer(j, "version", ""); v != 1)
     throw std::runtime_error(fmt::format("calibration: unsupported version {}", v));
   StereoCalibration c;
-  const auto image = j.value("image", json::object());
-  c.image_width = field<int>(image, "width", "image.");
-  c.image_height = field<int>(image, "height", "image.");
+  const json& image = object(j, "image", "");
+  c.image_width = integer(image, "width", "image.");
+  c.image_height = integer(image, "height", "image.");
   if (c.image_width <= 0 || c.image_height <= 0)
     throw std::runtime_error("calibration: image size must be positive");
-  c.left = lens_from(j.value("left_lens", json::object()), "left_lens.");
-  c.right = lens_from(j.value("right_lens", json::object()), "right_lens.");
-  const auto align = j.value("right_alignment", json::object());
-  c.right_alignment.delta_ty = field<double>(align, "delta_ty_px", "right_alignment.");
-  c.right_alignment.psi = field<double>(align, "psi_rad", "right_alignment.");
-  const auto g = j.value("geometry", json::object());
-  c.geometry.focal_px = field<double>(g, "focal_px", "geometry.");
-  c.geometry.baseline_m = field<double>(g, "baseline_m", "geometry.");
-  c.geometry.centre_x = field<double>(g, "centre_x_px", "geometry.");
-  c.geometry.disparity_offset = field<double>(g, "disparity_offset_px", "geometry.");
-  c.geometry.min_disparity = field<double>(g, "min_disparity_px", "geometry.");
-  const auto mount = g.value("mount", json::object());
-  c.geometry.mount_x = field<double>(mount, "x_m", "geometry.mount.");
-  c.geometry.mount_y = field<double>(mount, "y_m", "geometry.mount.");
-  c.geometry.mount_pan = field<double>(mount, "pan_rad", "geometry.mount.");
+  c.left = lens_from(object(j, "left_lens", ""), "left_lens.");
+  c.right = lens_from(object(j, "right_lens", ""), "right_lens.");
+  const json& align = object(j, "right_alignment", "");
+  c.right_alignment.delta_ty = number(align, "delta_ty_px", "right_alignment.");
+  c.right_alignment.psi = number(align, "psi_rad", "right_alignment.");
+  const json& g = object(j, "geometry", "");
+  c.geometry.focal_px = number(g, "focal_px", "geometry.");
+  c.geometry.baseline_m = number(g, "baseline_m", "geometry.");
+  c.geometry.centre_x = number(g, "centre_x_px", "geometry.");
+  c.geometry.disparity_offset = number(g, "disparity_offset_px", "geometry.");
+  c.geometry.min_disparity = number(g, "min_disparity_px", "geometry.");
+  const json& mount = object(g, "mount", "geometry.");
+  c.geometry.mount_x = number(mount, "x_m", "geometry.mount.");
+  c.geometry.mount_y = number(mount, "y_m", "geometry.mount.");
+  c.geometry.mount_pan = number(mount, "pan_rad", "geometry.mount.");
   try {
     c.geometry.validate();
   } catch (const std::invalid_argument& e) {
     throw std::runtime_error(fmt::format("calibration: {}", e.what()));
   }
-  const auto p = j.value("pipeline", json::object());
-  const auto levels = p.value("levels", json::array());
+  const json& p = object(j, "pipeline", "");
+  const json& levels = member(p, "levels", "pipeline.");
   if (!levels.is_array() || levels.size() != 3)
     throw std::runtime_error("calibration: 'pipeline.levels' must list 3 levels");
   for (std::size_t i = 0; i < 3; ++i) {
     const std::string where = fmt::format("pipeline.levels[{}].", i);
-    c.pipeline.levels[i].num_disparities = field<int>(levels[i], "num_disparities", where);
-    c.pipeline.levels[i].block_size = field<int>(levels[i], "block_size", where);
+    c.pipeline.levels[i].num_disparities = integer(levels[i], "num_disparities", where);
+    c.pipeline.levels[i].block_size = integer(levels[i], "block_size", where);
   }
-  c.pipeline.low_threshold = field<float>(p, "low_threshold_px", "pipeline.");
-  c.pipeline.mid_threshold = field<float>(p, "mid_threshold_px", "pipeline.");
-  c.pipeline.line_rows = field<int>(p, "line_rows", "pipeline.");
-  c.pipeline.band_rows = field<int>(p, "band_rows", "pipeline.");
-  c.pipeline.texture_threshold = field<int>(p, "texture_threshold", "pipeline.");
-  c.pipeline.uniqueness_ratio = field<int>(p, "uniqueness_ratio", "pipeline.");
+  c.pipeline.low_threshold = static_cast<float>(number(p, "low_threshold_px", "pipeline."));
+  c.pipeline.mid_threshold = static_cast<float>(number(p, "mid_threshold_px", "pipeline."));
+  c.pipeline.line_rows = integer(p, "line_rows", "pipeline.");
+  c.pipeline.band_rows = integer(p, "band_rows", "pipeline.");
+  c.pipeline.texture_threshold = integer(p, "texture_threshold", "pipeline.");
+  c.pipeline.uniqueness_ratio = integer(p, "uniqueness_ratio", "pipeline.");
   try {
     c.pipeline.validate();
   } catch (const std::invalid_argument& e) {

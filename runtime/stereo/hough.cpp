@@ -27,11 +27,13 @@ HoughAccumulator::HoughAccumulator(double rho_max, double rho_step, int theta_bi
 }
 
 void HoughAccumulator::add(cv::Point2d p, double weight) {
-  for (int t = 0; t < theta_bins_; ++t) {
-    const double rho = p.x * cos_[t] + p.y * sin_[t];
-    const int bin = static_cast<int>(std::floor((rho + rho_max_) / rho_step_));
-    if (bin < 0 || bin >= rho_bins_) continue;
-    cells_[index(bin, t)] += weight;
+  // The plumb-line search spends most of its time here: no floor(), no division.
+  const double inv_step = 1.0 / rho_step_;
+  const double limit = static_cast<double>(rho_bins_);
+  double* row = cells_.data();
+  for (int t = 0; t < theta_bins_; ++t, row += rho_bins_) {
+    const double v = (p.x * cos_[t] + p.y * sin_[t] + rho_max_) * inv_step;
+    if (v >= 0.0 && v < limit) row[static_cast<int>(v)] += weight;
   }
   total_ += weight;
 }

@@ -14,3 +14,7 @@ tino_add_test(test_stereo_synthetic
   SOURCES test_main.cpp test_synthetic.cpp
   LIBS tino_stereo fmt::fmt
   LABELS stereo)
+
+tino_add_fuzzer(fuzz_stereo_calibration
+  SOURCES fuzz_stereo_calibration.cpp
+  LIBS tino_stereo)

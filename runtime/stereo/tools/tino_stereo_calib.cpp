@@ -49,6 +49,9 @@ int main(int argc, char** argv) {
   std::string output;
   StereoCalibration calib;
   double far_distance = 0.0, edge_scale = 1.0;
+  bool fixed_centre = false;
+  PlumbLineParams plumb;
+  std::vector<double> mount;
   cal->add_option("--left", left_charts, "left-camera images of straight lines")->required();
   cal->add_option("--right", right_charts, "right-camera images of straight lines")->required();
   cal->add_option("--focal", calib.geometry.focal_px, "focal length in pixels of the range frame")->required();
@@ -56,6 +59,11 @@ int main(int argc, char** argv) {
   cal->add_option("--width", calib.image_width, "range frame width (multiple of 4)")->capture_default_str();
   cal->add_option("--height", calib.image_height, "range frame height")->capture_default_str();
   cal->add_option("--edge-scale", edge_scale, "resize the charts by this before edge detection")->capture_default_str();
+  cal->add_option("--min-line-votes", plumb.min_line_votes, "edge pixels a line needs")->capture_default_str();
+  cal->add_option("--max-lines", plumb.max_lines_per_image, "lines used per image")->capture_default_str();
+  cal->add_flag("--fixed-centre", fixed_centre,
+                "keep (Ox, Oy) at the image centre, calibrate k1 only (charts that do not constrain the centre)");
+  cal->add_option("--mount", mount, "x y pan of the left camera in the robot frame (m, m, rad)")->expected(3);
   cal->add_option("--pair", aligned_pair, "a textured scene pair (left right): delta_Ty and psi")->expected(2);
   cal->add_option("--far-pair", far_pair, "a pair seeing a far object (left right): delta_Tx")->expected(2);
   cal->add_option("--far-region", far_region, "x y w h of the far object in the range frame")->expected(4);
@@ -80,8 +88,14 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
   try {
     if (*cal) {
-      PlumbLineParams params;
+      PlumbLineParams params = plumb;
       params.edge_scale = edge_scale;
+      if (fixed_centre) params.centre_range = 0.0;
+      if (!mount.empty()) {
+        calib.geometry.mount_x = mount[0];
+        calib.geometry.mount_y = mount[1];
+        calib.geometry.mount_pan = mount[2];
+      }
       const auto left = calibrate_plumb_line(read_all(left_charts), params);
       const auto right = calibrate_plumb_line(read_all(right_charts), params);
       fmt::print("left : k1 {:.5f}  Ox {:.2f}  Oy {:.2f}  ({} lines, measure {:.4f} -> {:.4f})\n", left.lens.k1,
