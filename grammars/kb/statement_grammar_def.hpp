@@ -6,10 +6,12 @@
 // lexeme[]), or the link fails.
 //
 // Statement forms are tried in this order: the keyword statements (their
-// keyword is reserved, so nothing else starts with it), then a disjunction
-// (`C ⊑ A ⊔ B`, it needs `⊔`), a specialization (`A ≤ C`), a definition
-// (`A ≐ C`), a rule (`C ↦ D`), and last a catch-all that explains what is
-// wrong with a concept expression that none of them accepted.
+// keyword is reserved, so nothing else starts with it), then a rule
+// (`C ↦ D`, the most frequent form, tried first so that its left side is
+// parsed once), a disjunction (`C ⊑ A ⊔ B`, it needs `⊔`; before the
+// specialization, which would stop at the `⊔`), a specialization (`A ≤ C`),
+// a definition (`A ≐ C`), and last a catch-all that explains what is wrong
+// with a concept expression that none of them accepted.
 
 #include "kb/syntax_errors.hpp"
 #include "kb/tokens_def.hpp"
@@ -259,7 +261,7 @@ auto const bad_left_side_def = x3::omit[
 
 auto const statement_def = concept_decl | disjoint_decl | role_decl | individual_decl | moving_decl |
                            sensing_decl | sense_rule | persist_decl | init_decl | goal_decl | include_decl |
-                           family_decl | disjunction_stmt | specialization_stmt | definition_stmt | rule_stmt |
+                           family_decl | rule_stmt | disjunction_stmt | specialization_stmt | definition_stmt |
                            bad_left_side;
 
 struct statement_id {
