@@ -125,7 +125,7 @@ cv::Mat render_line_chart(const SyntheticCamera& cam, const LensParams& lens_in,
                                             : LensParams::ideal(cam.width, cam.height);
   cv::Mat img(cam.height, cam.width, CV_8U);
   const double ca = std::cos(angle), sa = std::sin(angle);
-  constexpr int kSub = 3;
+  constexpr int kSub = 2;
   // Lines an eighth of the spacing wide: their two edges stay apart after downscaling.
   const double half_width = std::max(1.5, spacing / 16.0);
   for (int r = 0; r < cam.height; ++r)
@@ -133,12 +133,12 @@ cv::Mat render_line_chart(const SyntheticCamera& cam, const LensParams& lens_in,
       double dark = 0.0;
       for (int sy = 0; sy < kSub; ++sy)
         for (int sx = 0; sx < kSub; ++sx) {
-          const cv::Point2d d{col + (sx - 1) / 3.0, r + (sy - 1) / 3.0};
+          const cv::Point2d d{col - 0.25 + 0.5 * sx, r - 0.25 + 0.5 * sy};
           const cv::Point2d p = undistort_point(lens, d);
           const double u = (p.x - lens.ox) * ca + (p.y - lens.oy) * sa;
           const double v = -(p.x - lens.ox) * sa + (p.y - lens.oy) * ca;
-          const double fu = std::abs(u / spacing - std::round(u / spacing)) * spacing;
-          const double fv = std::abs(v / spacing - std::round(v / spacing)) * spacing;
+          const double fu = std::abs(u - spacing * std::nearbyint(u / spacing));
+          const double fv = std::abs(v - spacing * std::nearbyint(v / spacing));
           dark += (fu < half_width || fv < half_width) ? 1.0 : 0.0;
         }
       img.at<uchar>(r, col) = cv::saturate_cast<uchar>(230.0 - 200.0 * dark / (kSub * kSub));

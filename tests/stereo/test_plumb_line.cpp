@@ -32,8 +32,11 @@ TEST_CASE("plumb-line calibration straightens the chessboard head as well as Ope
   std::vector<cv::Mat> images;
   for (const auto& name : kBoards) images.push_back(load_grey(name));
 
-  // Calibrate on the edges of all the views (no board geometry), judge on all of them.
-  const std::vector<cv::Mat>& calibration_views = images;
+  // Calibrate on the edges of the views (no board geometry), judge on all of them.
+  // Every other view (7 of 13): the ASan build stays within a few seconds; with
+  // fewer than about 7 views the centre, and then k1, are no longer reliable.
+  std::vector<cv::Mat> calibration_views;
+  for (std::size_t i = 0; i < images.size(); i += 2) calibration_views.push_back(images[i]);
   const auto t0 = std::chrono::steady_clock::now();
   const PlumbLineResult result = calibrate_plumb_line(calibration_views);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
