@@ -93,10 +93,11 @@ int main() {
   // of a running robot): fresh buffers per frame cost page faults here that
   // outweigh the matching at this size.
   const int rounds = 60;
-  double t_multi = 0, t_wide = 0, t_band = 0;
+  double t_multi = 0, t_wide = 0, t_band = 0, t_wide_band = 0;
   MultiresResult m, b;
-  BlockMatcher wide_matcher(wide, params);
-  cv::Mat w;
+  BlockMatcher wide_matcher(wide, params), wide_band_matcher(wide, params);
+  cv::Mat w, wb;
+  const cv::Rect band_rect(0, (cam.height - band.band_rows) / 2, cam.width, band.band_rows);
   for (int r = 0; r < rounds; ++r)
     for (const auto& f : frames) {
       auto t0 = Clock::now();
@@ -109,10 +110,16 @@ int main() {
       t0 = Clock::now();
       multires_band.compute_into(f.pair.left, f.pair.right, b);
       t_band += seconds_since(t0);
+      t0 = Clock::now();
+      wide_band_matcher.compute(f.pair.left(band_rect), f.pair.right(band_rect), wb);
+      const auto wbl = sample_line(wb, params.line_rows);
+      t_wide_band += seconds_since(t0);
+      if (wbl.disparity.empty()) return 1;
       if (m.fused_line.disparity.empty() || wl.disparity.empty() || b.fused_line.disparity.empty()) return 1;
     }
   const double n = static_cast<double>(rounds * frames.size());
-  const double fps_multi = n / t_multi, fps_wide = n / t_wide, fps_band = n / t_band;
+  const double fps_multi = n / t_multi, fps_wide = n / t_wide, fps_band = n / t_band,
+               fps_wide_band = n / t_wide_band;
 
   // End-to-end latency of one range line: rectification, matching, fusion, triangulation.
   StereoCalibration calib;
@@ -139,8 +146,8 @@ int main() {
   fmt::print("  single StereoBM, {} disparities:        {:8.1f} fps\n", wide.num_disparities, fps_wide);
   fmt::print("  ratio fused / single:                   {:8.2f} (thesis arithmetic: 4 / (7/4) = 2.29; target >= 2)\n",
              fps_multi / fps_wide);
-  fmt::print("  fused, {}-row band only:                {:8.1f} fps (ratio to single full frame {:.2f})\n",
-             band.band_rows, fps_band, fps_band / fps_wide);
+  fmt::print("  {}-row band only (section 7.4): fused {:.1f} fps, single {:.1f} fps, ratio {:.2f}\n", band.band_rows,
+             fps_band, fps_wide_band, fps_band / fps_wide_band);
   fmt::print("  line density: fused {:.1f}% of columns, single {:.1f}%; where both valid, |fused - single| <= 1 px: "
              "{:.1f}%\n",
              100.0 * fused_valid / (frames.size() * cam.width), 100.0 * wide_valid / (frames.size() * cam.width),
