@@ -275,7 +275,11 @@ void report_stray_brace(ParseState& state, char const* at) {
 }
 
 char const* recovery_point(char const* from, char const* end) {
-  int depth = 0;
+  // Open braces since `from`: a family's block, or an inline pair such as
+  // FILLS `∃R.{a}` and `${X}` (a `{` right after `.` or `$`), which is
+  // skipped like any other token.
+  std::vector<bool> open_is_block;
+  int blocks = 0;
   char const* p = from;
   while (p < end) {
     char const c = *p;
@@ -287,12 +291,19 @@ char const* recovery_point(char const* from, char const* end) {
       while (p < end && *p != '"' && *p != '\n') ++p;
       if (p < end && *p == '"') ++p;
     } else if (c == '{') {
-      ++depth, ++p;
-    } else if (c == '}') {
-      if (depth == 0) return p;
+      char const* before = p;
+      while (before > from && is_blank(before[-1])) --before;
+      bool inline_pair = before > from && (before[-1] == '.' || before[-1] == '$');
+      open_is_block.push_back(!inline_pair);
+      blocks += inline_pair ? 0 : 1;
       ++p;
-      if (--depth == 0) return p;
-    } else if (c == ';' && depth == 0) {
+    } else if (c == '}') {
+      if (open_is_block.empty()) return p;  // closes the enclosing family
+      bool block = open_is_block.back();
+      open_is_block.pop_back();
+      ++p;
+      if (block && --blocks == 0 && open_is_block.empty()) return p;  // skipped a whole family
+    } else if (c == ';' && open_is_block.empty()) {
       return p + 1;
     } else {
       ++p;

@@ -189,6 +189,15 @@ TEST_CASE("recovery skips a family whose header is broken, and parses on") {
   CHECK(p->source() == "E <= F;\n");
 }
 
+TEST_CASE("recovery treats the braces of ∃R.{a} and ${X} as part of the statement") {
+  auto p = parse("A ≤ ⊓ ∃R.{a};\nB ≤ C;\nfor X in 1 { D ≤ ⊓ Room${X}; E$X ≤ F; }");
+  CHECK(p->messages() == std::vector<std::string>{
+                             "1:5: expected a concept expression after `≤`",
+                             "3:18: expected a concept expression after `≤`",
+                         });
+  CHECK(p->source() == "B <= C;\nE1 <= F;\n");
+}
+
 TEST_CASE("deep nesting is an error, not a stack overflow") {
   std::string deep = "A ↦ " + std::string(5000, '(') + "B;\nC ≤ D;";
   auto p = parse(deep);
