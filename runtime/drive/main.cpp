@@ -69,7 +69,12 @@ int main(int argc, char** argv) {
   options.handle_signals = true;
   options.sonar = !no_sonar;
   options.lost_timeout = std::chrono::milliseconds(static_cast<long>(lost_timeout * 1000));
-  options.log = [](std::string_view m) { fmt::print(stderr, "\ntino-drive: {}\n", m); };
+  const bool tty = isatty(STDOUT_FILENO);
+  // Over the live line, if there is one.
+  options.log = [tty, quiet](std::string_view m) {
+    if (tty && !quiet) fmt::print("\r\033[K");
+    fmt::print(stderr, "tino-drive: {}\n", m);
+  };
   pioneer::Link link(options);
   const auto status = link.connect_and_wait(std::chrono::milliseconds(static_cast<long>(timeout * 1000)));
   if (status != pioneer::LinkStatus::connected) {
@@ -82,7 +87,6 @@ int main(int argc, char** argv) {
   fmt::print("robot: {} ({} {}), {} sonars, max {:.0f} mm/s and {:.0f} deg/s\n", id->name, id->robot_class,
              id->subclass, params->sonars.size(), params->max_vel_mm_s, params->max_rot_vel_deg_s);
 
-  const bool tty = isatty(STDOUT_FILENO);
   auto last_print = std::chrono::steady_clock::now();
   std::uint64_t last_printed_sip = 0;
   const auto show = [&](bool force) {

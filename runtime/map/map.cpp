@@ -17,7 +17,7 @@ namespace tino::map {
 double Segment::length() const { return std::hypot(b.x - a.x, b.y - a.y); }
 
 MapError::MapError(std::string file, int line, std::string message)
-    : std::runtime_error(fmt::format("{}:{}: {}", file, line, message)),
+    : std::runtime_error(line > 0 ? fmt::format("{}:{}: {}", file, line, message) : fmt::format("{}: {}", file, message)),
       file_(std::move(file)), message_(std::move(message)), line_(line) {}
 
 namespace {

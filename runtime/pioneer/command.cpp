@@ -35,7 +35,8 @@ bool is_known_command(std::uint8_t id) { return !command_name(id).empty(); }
 Packet make_command(Command c) { return Packet{static_cast<std::uint8_t>(c), {}}; }
 
 Packet make_command(Command c, int argument) {
-  const int magnitude = std::min(std::abs(argument), 0xFFFF);
+  // In 64 bits: the magnitude of INT_MIN does not fit an int.
+  const long long magnitude = std::min<long long>(std::llabs(static_cast<long long>(argument)), 0xFFFF);
   PayloadWriter w;
   w.u8(argument < 0 ? kArgNegative : kArgPositive);
   w.u16(static_cast<std::uint16_t>(magnitude));

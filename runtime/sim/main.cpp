@@ -54,6 +54,10 @@ int main(int argc, char** argv) {
   app.add_option("--svg", svg, "write a picture of the world and the robot's path at exit");
   app.add_option("--trace", trace, "write the robot's poses, one line per SIP cycle");
   app.add_option("--duration", duration, "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
+  app.add_option("--odometry-error", options.odometry_distance_error,
+                 "odometry's distance scale error, e.g. 0.02 for 2% (default: exact odometry)")->capture_default_str();
+  app.add_option("--odometry-turn-error", options.odometry_turn_error,
+                 "odometry's turn scale error, e.g. -0.03")->capture_default_str();
   app.add_option("--sonar-noise", options.sonar.noise_sigma_mm, "sonar noise sigma (mm), plus 1% of the range")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
@@ -102,7 +106,7 @@ int main(int argc, char** argv) {
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
     while (!g_stop && (duration <= 0 || sim_server.snapshot().time_s < duration))
-      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
     sim_server.stop();
     if (!svg.empty()) {
       std::string svg_text;

@@ -37,13 +37,7 @@ Simulation::Simulation(World world, pioneer::RobotParams params, Scenario scenar
 
 pioneer::RobotIdentity Simulation::identity() const { return {options_.robot_name, "Pioneer", params_.subclass}; }
 
-Pose2 Simulation::odometry() const {
-  const auto& p = drive_.state().pose;
-  const auto& o = odometry_origin_;
-  const double dx = p.x_mm - o.x_mm, dy = p.y_mm - o.y_mm;
-  const double c = std::cos(o.th_rad), s = std::sin(o.th_rad);
-  return {c * dx + s * dy, -s * dx + c * dy, normalize_angle(p.th_rad - o.th_rad)};
-}
+Pose2 Simulation::odometry() const { return odometry_; }
 
 void Simulation::command(const pioneer::DecodedCommand& cmd) {
   using pioneer::Command;
@@ -62,12 +56,20 @@ void Simulation::command(const pioneer::DecodedCommand& cmd) {
     case Command::setra:
       if (arg > 0) limits.rot_accel_rad_s2 = limits.rot_decel_rad_s2 = arg * kDegToRad;
       break;
-    case Command::seto: odometry_origin_ = drive_.state().pose; break;
+    case Command::seto:
+      odometry_origin_ = drive_.state().pose;
+      odometry_ = {};
+      break;
     case Command::move: drive_.move(arg); break;
     case Command::rotate:
     case Command::rvel: drive_.set_rot_vel(arg * kDegToRad); break;
     case Command::vel: drive_.set_vel(arg); break;
-    case Command::head: drive_.set_heading(odometry_origin_.th_rad + arg * kDegToRad); break;
+    case Command::head: {
+      // The robot turns until its odometry reads the heading asked for.
+      const double odometric_turn = normalize_angle(arg * kDegToRad - odometry_.th_rad);
+      drive_.set_heading(drive_.state().pose.th_rad + odometric_turn / (1 + options_.odometry_turn_error));
+      break;
+    }
     case Command::dhead: drive_.add_heading(arg * kDegToRad); break;
     case Command::vel2: {
       const auto [left, right] = pioneer::split_vel2(arg);
@@ -85,6 +87,7 @@ void Simulation::command(const pioneer::DecodedCommand& cmd) {
       drive_.set_pose(start_pose(world_, options_));
       drive_.stop();
       odometry_origin_ = drive_.state().pose;
+      odometry_ = {};
       break;
     }
     default: break;  // PULSE and the commands a simulator has nothing to do for
@@ -99,12 +102,27 @@ void Simulation::apply_door_changes() {
   }
 }
 
+void Simulation::integrate_odometry(const Pose2& before, const Pose2& after) {
+  // The step as the wheels measured it: a distance along the mean heading and a turn.
+  const double turn = normalize_angle(after.th_rad - before.th_rad);
+  const double mid = before.th_rad + turn / 2;
+  const double distance = (after.x_mm - before.x_mm) * std::cos(mid) + (after.y_mm - before.y_mm) * std::sin(mid);
+  const double measured_turn = turn * (1 + options_.odometry_turn_error);
+  const double odo_mid = odometry_.th_rad + measured_turn / 2;
+  const double measured = distance * (1 + options_.odometry_distance_error);
+  odometry_.x_mm += measured * std::cos(odo_mid);
+  odometry_.y_mm += measured * std::sin(odo_mid);
+  odometry_.th_rad = normalize_angle(odometry_.th_rad + measured_turn);
+}
+
 void Simulation::advance_cycle() {
   const int steps = static_cast<int>(std::lround(kCycleS / kStepS));
   bool stalled = false;
   for (int i = 0; i < steps; ++i) {
     apply_door_changes();
+    const Pose2 before = drive_.state().pose;
     drive_.step(kStepS, world_);
+    integrate_odometry(before, drive_.state().pose);
     stalled = stalled || drive_.blocked();
     ++steps_;
   }

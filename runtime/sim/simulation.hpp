@@ -37,6 +37,11 @@ struct SimulationOptions {
   std::uint64_t seed = 1;
   SonarOptions sonar;
   std::string trace_path;
+  // Odometry errors: systematic scale errors of the travelled distance and the
+  // turned angle (0.02 = 2% too long), as wheel-diameter and wheel-base
+  // mismatches cause. Zero: odometry is exact.
+  double odometry_distance_error = 0;
+  double odometry_turn_error = 0;
 };
 
 class Simulation final : public RobotBackend {
@@ -65,6 +70,7 @@ class Simulation final : public RobotBackend {
 
  private:
   void apply_door_changes();
+  void integrate_odometry(const Pose2& before, const Pose2& after);
   pioneer::RobotParams params_;
   World world_;
   Scenario scenario_;
@@ -72,7 +78,8 @@ class Simulation final : public RobotBackend {
   DiffDrive drive_;
   SonarModel sonar_;
   Recorder recorder_;
-  Pose2 odometry_origin_;
+  Pose2 odometry_origin_;  // where the odometry was last zeroed, in the map
+  Pose2 odometry_;         // integrated from the wheels' motion, with the errors
   std::uint64_t steps_ = 0;
   std::size_t next_change_ = 0;
   bool sonar_on_ = true;

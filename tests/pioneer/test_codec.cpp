@@ -4,6 +4,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
@@ -146,6 +147,10 @@ TEST_CASE("server-side command decoding") {
   CHECK(!decode_command(Packet{11, {0x3B, 0x01}}).command);        // short integer
   CHECK(!decode_command(Packet{15, {0x2B, 0x09, 'a'}}).command);   // string past the end
   CHECK(!decode_command(Packet{11, {0x77, 0x01, 0x00}}).command);  // unknown type
+
+  // Out-of-range arguments are clamped to the 16-bit magnitude, never wrapped.
+  CHECK(decode_command(make_command(Command::vel, 100000)).command->integer == 65535);
+  CHECK(decode_command(make_command(Command::vel, std::numeric_limits<int>::min())).command->integer == -65535);
 
   // VEL2: left in the high byte, right in the low byte, both signed.
   const auto vel2 = decode_command(make_vel2(-10, 25));

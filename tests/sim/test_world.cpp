@@ -206,3 +206,29 @@ TEST_CASE("SIP encoding uses the announced subclass's units") {
   CHECK(p1.sip().sonars.empty());
   CHECK((p1.sip().flags & pioneer::kFlagSonarArrays) == 0);
 }
+
+TEST_CASE("odometry errors: distance and turn scale errors show in the odometry, not in the truth") {
+  auto options = starting_at(Pose2{11000, 4500, 0});
+  options.odometry_distance_error = 0.05;
+  options.odometry_turn_error = -0.1;
+  Simulation s(office(), *pioneer::find_robot_params("pion1m"), {}, options);
+  s.command(cmd(pioneer::Command::vel, 300));
+  run(s, 3);
+  s.command(cmd(pioneer::Command::vel, 0));
+  run(s, 1.5);
+  const double travelled = s.truth().pose.x_mm - 11000;
+  CHECK(travelled > 500);
+  CHECK(s.odometry().x_mm == doctest::Approx(1.05 * travelled));
+  s.command(cmd(pioneer::Command::rvel, 30));
+  run(s, 3);
+  s.command(cmd(pioneer::Command::rvel, 0));
+  run(s, 1);
+  CHECK(s.odometry().th_rad == doctest::Approx(0.9 * s.truth().pose.th_rad));
+  // HEAD is obeyed in the odometry's frame.
+  s.command(cmd(pioneer::Command::head, 0));
+  run(s, 3);
+  CHECK(std::abs(s.odometry().th_rad) < 0.5 * kDeg);
+  // SETO zeroes the odometry where the robot stands.
+  s.command(cmd(pioneer::Command::seto, 0));
+  CHECK(s.odometry().x_mm == 0);
+}

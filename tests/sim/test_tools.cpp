@@ -1,0 +1,100 @@
+// tino-sim and tino-drive as a user runs them: exit codes, diagnostics, and
+// one end-to-end run that leaves a trace and a picture.
+#include <doctest/doctest.h>
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace {
+
+const std::string kSim = TINO_BINARY_DIR "/runtime/sim/tino-sim";
+const std::string kDrive = TINO_BINARY_DIR "/runtime/drive/tino-drive";
+
+struct Result {
+  int code = -1;
+  std::string output;  // stdout and stderr
+};
+
+Result run(const std::string& command) {
+  Result r;
+  FILE* pipe = ::popen((command + " 2>&1").c_str(), "r");
+  REQUIRE(pipe);
+  char buffer[512];
+  while (std::fgets(buffer, sizeof buffer, pipe)) r.output += buffer;
+  const int status = ::pclose(pipe);
+  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("tino-sim and tino-drive reject bad input with a diagnostic and a non-zero exit") {
+  auto r = run(kSim + " --door Door99=closed --port 0 --duration 1");
+  CHECK(r.code == 2);
+  CHECK(r.output.find("the map has no door `Door99`") != std::string::npos);
+  r = run(kSim + " --map /nonexistent/office.map");
+  CHECK(r.code == 2);
+  CHECK(r.output.find("/nonexistent/office.map: cannot open the map file") != std::string::npos);
+  r = run(kSim + " --subclass p3at-sh");
+  CHECK(r.code == 2);
+  CHECK(r.output.find("unknown subclass `p3at-sh`") != std::string::npos);
+  r = run(kSim + " --door-change Door2=closed");
+  CHECK(r.code == 2);
+  r = run(kDrive + " -s 'vel 100; jump 3'");
+  CHECK(r.code == 2);
+  CHECK(r.output.find("script statement 2: unknown command `jump`") != std::string::npos);
+  r = run(kDrive + " -r tcp:127.0.0.1:1 --timeout 1");
+  CHECK(r.code == 1);
+  CHECK(r.output.find("no connection to tcp:127.0.0.1:1") != std::string::npos);
+  r = run(kDrive + " -r bluetooth:robot");
+  CHECK(r.code == 1);
+}
+
+TEST_CASE("end to end: tino-drive runs a script on tino-sim, which leaves a trace and an SVG") {
+  const auto dir = std::filesystem::temp_directory_path() / ("tino-tools-test-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  const auto svg = (dir / "run.svg").string(), trace = (dir / "run.trace").string();
+  FILE* sim = ::popen((kSim + " --port 0 --speed 20 --duration 60 --door Door4=closed --svg " + svg + " --trace " + trace).c_str(), "r");
+  REQUIRE(sim);
+  char line[256];
+  REQUIRE(std::fgets(line, sizeof line, sim));
+  const std::string first = line;
+  const auto at = first.find("tcp:127.0.0.1:");
+  REQUIRE(at != std::string::npos);
+  const int port = std::stoi(first.substr(at + 14));
+  const auto drive = run(kDrive + " -q -r tcp:127.0.0.1:" + std::to_string(port) + " -s 'vel 300; wait 3; rvel 45; wait 2; rvel 0; stop'");
+  CHECK(drive.code == 0);
+  CHECK(drive.output.find("robot: tino-sim (Pioneer pion1m), 7 sonars") != std::string::npos);
+  CHECK(drive.output.find("0 refused") != std::string::npos);
+  std::string rest;
+  while (std::fgets(line, sizeof line, sim)) rest += line;
+  CHECK(WEXITSTATUS(::pclose(sim)) == 0);
+  CHECK(rest.find("wrote " + svg) != std::string::npos);
+
+  std::ifstream in(trace);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::istringstream lines(text);
+  std::string l, last;
+  int samples = 0;
+  while (std::getline(lines, l))
+    if (!l.starts_with("#")) { ++samples; last = l; }
+  CHECK(samples >= 600);
+  std::istringstream fields(last);
+  double t, x, y, th;
+  fields >> t >> x >> y >> th;
+  CHECK(t >= 60);
+  CHECK(x < 15000 - 700);  // drove west along Corridor1 from RobotHome
+  CHECK(th > -120);        // and turned left by about 90 degrees, toward the south
+  CHECK(th < -60);
+  std::ifstream picture(svg);
+  std::string svg_text((std::istreambuf_iterator<char>(picture)), std::istreambuf_iterator<char>());
+  CHECK(svg_text.find("Door4 (closed)") != std::string::npos);
+  CHECK(svg_text.find("<polyline") != std::string::npos);
+  std::filesystem::remove_all(dir);
+}
