@@ -38,6 +38,11 @@ void HoughAccumulator::add(cv::Point2d p, double weight) {
   total_ += weight;
 }
 
+void HoughAccumulator::clear() {
+  std::fill(cells_.begin(), cells_.end(), 0.0);
+  total_ = 0.0;
+}
+
 std::vector<HoughPeak> HoughAccumulator::peaks(std::size_t max_peaks, double min_votes,
                                                int rho_radius, int theta_radius) const {
   std::vector<HoughPeak> candidates;

@@ -25,6 +25,8 @@ class HoughAccumulator {
                    double theta_span = CV_PI);
 
   void add(cv::Point2d p, double weight = 1.0);
+  /// Zero all votes (reuse without reallocating).
+  void clear();
   void add(const std::vector<cv::Point2d>& points) {
     for (const auto& p : points) add(p);
   }

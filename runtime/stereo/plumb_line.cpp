@@ -4,6 +4,7 @@
 #include <cmath>
 #include <fmt/format.h>
 #include <limits>
+#include <memory>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -70,14 +71,14 @@ std::vector<cv::Point2d> corrected(const EdgeSet& set, const LensParams& lens) {
 struct Line {
   double rho, theta;
   std::vector<int> members;  // indices into the edge set
+  std::shared_ptr<HoughAccumulator> local;  // the fine accumulator of line_measure, reused
 };
 
 // The lines of one image under the current parameters: peaks of the full
 // accumulator, each with the edge points near it.
-std::vector<Line> find_lines(const std::vector<cv::Point2d>& pts, cv::Size size,
+std::vector<Line> find_lines(const std::vector<cv::Point2d>& pts, HoughAccumulator& ht,
                              const PlumbLineParams& params) {
-  const double diag = std::hypot(size.width, size.height);
-  HoughAccumulator ht(diag, 1.0, 180);
+  ht.clear();
   ht.add(pts);
   // min_line_votes counts edge pixels before thinning by point_stride.
   const int min_votes = std::max(10, params.min_line_votes / std::max(1, params.point_stride));
@@ -86,7 +87,7 @@ std::vector<Line> find_lines(const std::vector<cv::Point2d>& pts, cv::Size size,
   std::vector<char> taken(pts.size(), 0);
   const double gate = 3.0 * params.window;
   for (const auto& pk : peaks) {
-    Line line{pk.rho, pk.theta, {}};
+    Line line{pk.rho, pk.theta, {}, nullptr};
     const double c = std::cos(pk.theta), s = std::sin(pk.theta);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       if (taken[i]) continue;
@@ -105,14 +106,18 @@ struct LineScore {
   double chi = 0.0, votes = 0.0;
 };
 
-LineScore line_measure(const std::vector<cv::Point2d>& pts, const Line& line,
+LineScore line_measure(const std::vector<cv::Point2d>& pts, Line& line,
                        const PlumbLineParams& params) {
   const double span = params.theta_span_deg * CV_PI / 180.0;
   const int theta_bins = 2 * static_cast<int>(params.theta_span_deg * 10.0) + 1;  // 0.1 degree
   const double gate = 4.0 * params.window;
   // Translate so that the line passes near the origin: rho stays small.
   const cv::Point2d foot{line.rho * std::cos(line.theta), line.rho * std::sin(line.theta)};
-  HoughAccumulator ht(gate, 0.25, theta_bins, line.theta - span, 2.0 * span * theta_bins / (theta_bins - 1));
+  if (!line.local)
+    line.local = std::make_shared<HoughAccumulator>(gate, 0.25, theta_bins, line.theta - span,
+                                                    2.0 * span * theta_bins / (theta_bins - 1));
+  HoughAccumulator& ht = *line.local;
+  ht.clear();
   for (int i : line.members) ht.add(pts[static_cast<std::size_t>(i)] - foot);
   const double n = static_cast<double>(line.members.size());
   const int radius = static_cast<int>(std::ceil(params.window / ht.rho_step()));
@@ -146,10 +151,14 @@ struct Problem {
   const PlumbLineParams& params;
   std::vector<std::vector<Line>> lines;  // per image, fixed during one minimisation
   int evaluations = 0;
+  std::vector<HoughAccumulator> coarse;  // one per image, reused by every extraction
 
   void extract(const LensParams& lens) {
+    if (coarse.empty())
+      for (const auto& set : edges) coarse.emplace_back(std::hypot(set.size.width, set.size.height), 1.0, 180);
     lines.clear();
-    for (const auto& set : edges) lines.push_back(find_lines(corrected(set, lens), set.size, params));
+    for (std::size_t i = 0; i < edges.size(); ++i)
+      lines.push_back(find_lines(corrected(edges[i], lens), coarse[i], params));
   }
   int line_count() const {
     int n = 0;
@@ -161,7 +170,7 @@ struct Problem {
     double chi = 0.0, n = 0.0;
     for (std::size_t i = 0; i < edges.size(); ++i) {
       const auto pts = corrected(edges[i], lens);
-      for (const auto& line : lines[i]) {
+      for (auto& line : lines[i]) {
         const LineScore score = line_measure(pts, line, params);
         chi += score.chi;
         n += score.votes;
@@ -183,7 +192,7 @@ bool admissible(const LensParams& lens, const PlumbLineParams& params) {
 
 double distortion_measure(const std::vector<EdgeSet>& edges, const LensParams& lens,
                           const PlumbLineParams& params, int* lines_found) {
-  Problem problem{edges, params, {}, 0};
+  Problem problem{edges, params, {}, 0, {}};
   problem.extract(lens);
   if (lines_found) *lines_found = problem.line_count();
   return problem.measure(lens);
@@ -199,7 +208,7 @@ PlumbLineResult calibrate_plumb_line(const std::vector<cv::Mat>& images,
     edges.push_back(extract_edges(img, params));
   }
   const cv::Size small = edges.front().size;
-  Problem problem{edges, params, {}, 0};
+  Problem problem{edges, params, {}, 0, {}};
   LensParams lens = LensParams::ideal(small.width, small.height);
 
   PlumbLineResult result;
