@@ -100,7 +100,7 @@ StereoCalibration calibration_from_json(const std::string& input) {
   json j;
   try {
     j = json::parse(input);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {  // parse_error, and out_of_range for numbers like 9E99999
     throw std::runtime_error(fmt::format("calibration: not JSON: {}", e.what()));
   }
   if (text(j, "format", "") != "tino-stereo-calibration")

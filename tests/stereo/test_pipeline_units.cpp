@@ -73,6 +73,8 @@ TEST_CASE("calibration file round-trips and names what is wrong") {
     return std::string("accepted");
   };
   CHECK(message("{not json").find("not JSON") != std::string::npos);
+  CHECK(message("9E999999").find("not JSON") != std::string::npos);  // found by the fuzzer
+  CHECK(message("[1, 2]").find("format") != std::string::npos);
   std::string no_focal = to_json(c);
   no_focal.replace(no_focal.find("\"focal_px\""), 10, "\"focal_qx\"");
   CHECK(message(no_focal).find("geometry.focal_px") != std::string::npos);
