@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <csignal>
 #include <cmath>
 #include <mutex>
 #include <random>
@@ -291,4 +292,27 @@ TEST_CASE("connection failures are reported, not hung on") {
 
   pioneer::Link bad_uri(link_options("robot://somewhere"));
   CHECK(bad_uri.connect_and_wait(std::chrono::seconds(3)) == LinkStatus::failed);
+}
+
+TEST_CASE("SIGINT: a link that handles signals stops the robot, disables the motors and closes") {
+  auto sim = start_sim();
+  auto options = link_options(tcp_uri(*sim));
+  options.handle_signals = true;
+  pioneer::Link link(options);
+  REQUIRE(link.connect_and_wait(std::chrono::seconds(5)) == LinkStatus::connected);
+  link.set_velocity(150);
+  REQUIRE(wait_sips(link, 10));
+  std::raise(SIGINT);
+  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(3);
+  while (!link.terminate_requested() && std::chrono::steady_clock::now() < give_up)
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  REQUIRE(link.terminate_requested());
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  const auto commands = sim->commands_received();
+  REQUIRE(commands.size() >= 3);
+  CHECK(commands[commands.size() - 3] == static_cast<std::uint8_t>(pioneer::Command::stop));
+  CHECK(commands[commands.size() - 2] == static_cast<std::uint8_t>(pioneer::Command::enable));
+  CHECK(commands.back() == static_cast<std::uint8_t>(pioneer::Command::close));
+  link.close();
+  CHECK(link.status() == LinkStatus::closed);
 }
