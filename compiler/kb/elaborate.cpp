@@ -146,6 +146,8 @@ class Elaborator {
   }
 
   void link_complements(ConceptId positive, ConceptId negative, SourceLoc loc) {
+    // A second sensing action of the same proposition finds the pair linked.
+    bool already_linked = model_.concepts[positive].complement == negative;
     auto link = [&](ConceptId a, ConceptId b) {
       auto& complement = model_.concepts[a].complement;
       if (complement && *complement != b) {
@@ -158,10 +160,7 @@ class Elaborator {
     };
     link(positive, negative);
     link(negative, positive);
-    std::vector<ConceptId> pair{std::min(positive, negative), std::max(positive, negative)};
-    if (std::find(model_.disjoint_groups.begin(), model_.disjoint_groups.end(), pair) == model_.disjoint_groups.end()) {
-      model_.disjoint_groups.push_back(pair);
-    }
+    if (!already_linked) model_.disjoint_groups.push_back({std::min(positive, negative), std::max(positive, negative)});
   }
 
   bool declare_action(const ast::Identifier& name, const std::optional<ast::Binding>& binding,

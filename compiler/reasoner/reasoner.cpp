@@ -214,8 +214,19 @@ Reasoner::Reasoner(const kb::Model& model) : model_(model) {
     if (stable || defined.empty()) break;
   }
 
+  unconditional_effects_.assign(model.roles.size(), NormalFormStore::top);
   for (const kb::Rule& rule : model.rules) {
     CompiledRule compiled{compile_condition(rule.lhs), compile_conclusion(rule.rhs)};
+    const Condition& lhs = compiled.lhs;
+    if (lhs.atoms.empty() && lhs.alls.empty() && lhs.fills.empty() && lhs.not_known.empty()) {
+      auto& alls = compiled.rhs.alls;
+      for (const auto& [role, filler] : alls) {
+        if (model.roles[role].is_action()) unconditional_effects_[role] = conjoin(unconditional_effects_[role], filler);
+      }
+      std::erase_if(alls, [&](const auto& entry) { return model.roles[entry.first].is_action(); });
+      const Conclusion& rest = compiled.rhs;
+      if (rest.atoms.empty() && rest.alls.empty() && rest.fills.empty() && rest.kappas.empty()) continue;
+    }
     if (compiled.lhs.not_known.empty()) {
       index_rule(compiled, static_cast<std::uint32_t>(rules_.size()), rules_by_atom_, structural_rules_);
       rules_.push_back(std::move(compiled));
@@ -387,7 +398,8 @@ NormalForm Reasoner::post(const Knowledge& state, RoleId role) {
       }
     }
   }
-  if (auto effect = known.all(role)) {
+  for (std::optional<NfId> effect : {known.all(role), std::optional<NfId>(unconditional_effects_[role])}) {
+    if (!effect || *effect == NormalFormStore::top) continue;
     const NormalForm& e = store_.get(*effect);
     seed.atoms.insert(seed.atoms.end(), e.atoms.begin(), e.atoms.end());
     seed.fills.insert(seed.fills.end(), e.fills.begin(), e.fills.end());

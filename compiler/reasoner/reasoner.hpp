@@ -126,6 +126,10 @@ class Reasoner {
   std::vector<std::uint8_t> persists_through_moving_, persists_through_all_;
   std::vector<std::vector<ConceptId>> persists_through_role_;
   std::size_t implicit_frame_axioms_ = 0;
+  // ⊤ ↦ ∀R.C over an action R (every sensing action has two): what holds after
+  // R whatever the state, merged per role and added in post(), so that states
+  // do not each carry one ALL restriction per sensing action of the KB.
+  std::vector<NfId> unconditional_effects_;
   std::vector<std::optional<std::vector<ConceptId>>> subsumers_;
   std::unordered_map<std::uint64_t, NfId> conjoin_cache_;
 };
