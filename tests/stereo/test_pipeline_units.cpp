@@ -93,6 +93,9 @@ TEST_CASE("frame sources: file patterns and malformed specs") {
   CHECK_FALSE(src->next().has_value());
   CHECK_THROWS_AS(open_frame_source("camera"), std::invalid_argument);
   CHECK_THROWS_AS(open_frame_source("v4l2:a,b"), std::invalid_argument);
+  // No camera here: a missing V4L2 device is a clear error, not a source that yields nothing.
+  CHECK_THROWS_AS(open_frame_source("v4l2:97,98"), std::runtime_error);
+  CHECK_THROWS_AS(open_frame_source("v4l2-sbs:97"), std::runtime_error);
   CallbackFrameSource cb([] { return std::optional<StereoFrame>{}; }, "simulator");
   CHECK(cb.describe() == "simulator");
   CHECK_FALSE(cb.next().has_value());
