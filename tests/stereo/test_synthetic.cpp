@@ -168,6 +168,25 @@ TEST_CASE("door-open routine on rendered doorways: open, closed, and unknown whe
     CHECK(r.state == (c.open ? DoorState::open : DoorState::closed));
     CHECK(r.confidence > 0.5);
   }
+  // Seen obliquely (the robot turned 0.3 rad away): the expected doorway is given in the robot frame.
+  for (const bool open : {true, false}) {
+    const double yaw = 0.3;
+    const SyntheticScene scene = doorway_scene(1.8, 0.9, 0.4, open);
+    const RangeLine range = sensor.process(render_stereo(scene, cam, {0, 0, yaw})).range;
+    auto to_robot = [&](cv::Point2d w) {
+      return cv::Point2d{std::cos(yaw) * w.x + std::sin(yaw) * w.y, -std::sin(yaw) * w.x + std::cos(yaw) * w.y};
+    };
+    const DoorwayGeometry door{to_robot({1.8, 0.85}), to_robot({1.8, -0.05})};
+    const DoorReport r = sense_door_open(range, door);
+    MESSAGE(fmt::format("oblique doorway (robot turned 0.3 rad), {}: {} (confidence {:.2f}; beyond {}, on line {}, "
+                        "in front {}, invalid {})",
+                        open ? "open  " : "closed",
+                        r.state == DoorState::open ? "open" : r.state == DoorState::closed ? "closed" : "unknown",
+                        r.confidence, r.beyond, r.on_line, r.in_front, r.invalid));
+    ++total;
+    correct += r.state == (open ? DoorState::open : DoorState::closed);
+    CHECK(r.state == (open ? DoorState::open : DoorState::closed));
+  }
   MESSAGE(fmt::format("door-open: {}/{} rendered doorways right", correct, total));
 
   // A doorway outside the field of view, and a frame with no texture: "unknown", never a guess.
