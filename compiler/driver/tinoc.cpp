@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include <cstdio>
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <iostream>
@@ -16,6 +17,7 @@
 #include "driver/output_files.hpp"
 #include "driver/planning.hpp"
 #include "foe/foe_output.hpp"
+#include "frontend/ast_printer.hpp"
 
 namespace {
 
@@ -102,6 +104,8 @@ bool write_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const O
   for (const driver::PlannedGoal& p : planned) plans.push_back(p.plan);
   const std::string kb_name = plans.front().kb_name;
   driver::OutputFiles files(dir);
+  // The emitters throw std::invalid_argument on a malformed plan: a bug of
+  // the planner, reported by main() as an internal error.
   codegen::GeneratedFiles code = codegen::emit_cpp_activities(plans);
   files.add(code.header_name, code.header_text);
   files.add(code.source_name, code.source_text);
@@ -130,7 +134,13 @@ void print_validation(const plan::ConditionalPlan& plan) {
 
 int run(const Options& options) {
   Compilation compilation;
-  if (!compilation.parse(options.kb_paths) || !compilation.elaborate() || !compilation.reason()) {
+  if (!compilation.parse(options.kb_paths)) return finish(compilation, driver::exit_input_error);
+  if (std::find(options.emit.begin(), options.emit.end(), "ast") != options.emit.end()) {
+    // What the parser understood, includes and families expanded.
+    std::cout << ast::to_source(compilation.ast());
+    return finish(compilation, driver::exit_success);
+  }
+  if (!compilation.elaborate() || !compilation.reason()) {
     return finish(compilation, driver::exit_input_error);
   }
   std::optional<kb::Expr> init = compilation.model().init;
@@ -201,8 +211,8 @@ int main(int argc, char** argv) {
   auto* strong = app.add_flag("--strong", options.strong, "fail unless every plan is strong");
   app.add_flag("--weak", options.weak, "accept weak plans without a warning")->excludes(strong);
   app.add_option("-o,--output", options.output_dir, "directory for the generated files (default generated/<kb name>/)");
-  app.add_option("--emit", options.emit, "further outputs: colbert, plan-dot, json")
-      ->check(CLI::IsMember({"colbert", "plan-dot", "json"}))
+  app.add_option("--emit", options.emit, "further outputs: colbert, plan-dot, json; ast prints the parsed KB and stops")
+      ->check(CLI::IsMember({"colbert", "plan-dot", "json", "ast"}))
       ->delimiter(',');
   app.add_flag("--validate", options.validate, "print each plan's outcome and cost in every consistent world");
   app.add_option("--dot", options.dot_path, "write the FOE as Graphviz DOT to FILE (- for standard output)");

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds tinoc and the simulator,
+# compiles the thesis's office KB for goal Room12 (plan, validation, Colbert
+# listing, FOE), draws the plan and the two-door FOE, and drives the simulated
+# Pioneer in the office for a few seconds. Outputs go to out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+
+cmake -S . -B build-demo -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DTINO_BENCHMARKS=OFF >/dev/null
+cmake --build build-demo -j "${TINO_JOBS:-2}" --target tinoc tino-sim tino-drive tino-patrol
+tinoc=build-demo/compiler/driver/tinoc
+mkdir -p out
+
+echo
+echo "== tinoc kb/office.kb --goal Room12 (thesis section 8.1.4) =="
+"$tinoc" kb/office.kb --goal Room12 --validate --emit colbert,plan-dot -o out/office \
+  --dot out/office/foe.dot --json out/office/foe.json --stats
+echo
+echo "== the Colbert listing =="
+cat out/office/office.colbert
+dot -Tsvg out/office/office_Room12.plan.dot -o out/office/plan-Room12.svg
+
+echo
+echo "== the FOE of the two-door example (section 6.4.2, Fig. 6.3) =="
+"$tinoc" kb/two-doors.kb --weak -o out/two-doors --dot out/two-doors/foe.dot --stats | grep -E "^(states|edges)"
+dot -Tsvg out/two-doors/foe.dot -o out/two-doors/foe.svg
+
+echo
+echo "== PATROL (section 8.2) on the generated plans, in a scripted world =="
+build-demo/examples/tino-patrol PATROL --rounds 1 --all-doors-open || true
+
+echo
+echo "== the simulated Pioneer in the office (tino-sim + tino-drive) =="
+stdbuf -oL build-demo/runtime/sim/tino-sim --map kb/office.map --port 0 --speed 4 --svg out/sim-run.svg > out/sim.log 2>&1 &
+sim=$!
+trap 'kill $sim 2>/dev/null || true' EXIT
+port=""
+for _ in $(seq 50); do
+  port=$(grep -oE "127\.0\.0\.1:[0-9]+" out/sim.log | head -1 | cut -d: -f2 || true)
+  [[ -n $port ]] && break
+  sleep 0.1
+done
+if [[ -n $port ]]; then
+  build-demo/runtime/drive/tino-drive -r "tcp:127.0.0.1:$port" -s "vel 300; wait 3; rvel 30; wait 3; stop" || true
+else
+  echo "tino-sim did not start; see out/sim.log"
+fi
+kill -INT $sim 2>/dev/null || true
+wait $sim 2>/dev/null || true
+
+echo
+echo "written: out/office/ (activities, plans JSON, Colbert, plan DOT/SVG, FOE DOT/JSON),"
+echo "         out/two-doors/foe.svg, out/sim-run.svg"
