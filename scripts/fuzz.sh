@@ -6,7 +6,7 @@ cd "$(dirname "$0")/.."
 seconds=${1:-20}
 dir=build-fuzz
 CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DTINO_FUZZ=ON -DBUILD_TESTING=OFF -DTINO_BENCHMARKS=OFF >/dev/null
+  -DTINO_FUZZ=ON -DTINO_BENCHMARKS=OFF >/dev/null
 cmake --build "$dir" -j "${TINO_JOBS:-2}" --target tino_fuzzers
 shopt -s nullglob
 ran=0
