@@ -112,33 +112,32 @@ bool Compilation::make_foe(const std::optional<kb::Expr>& init_override, bool bu
   foe_ = std::make_unique<foe::Foe>(*reasoner_, std::move(seed), max_states);
   if (build_whole) foe_->build_all();
   if (foe_->problem()) {
-    report_foe_problem();
+    report_foe_problem(*foe_->problem(), *model_, *diagnostics_);
     return false;
   }
   return true;
 }
 
-void Compilation::report_foe_problem() {
-  const foe::Problem& problem = *foe_->problem();
+void report_foe_problem(const foe::Problem& problem, const kb::Model& model, DiagnosticEngine& diagnostics) {
   if (problem.kind == foe::Problem::Kind::state_limit) {
-    diagnostics_->error(fmt::format("the FOE grew past {} states; stopped", problem.limit))
+    diagnostics.error(fmt::format("the FOE grew past {} states; stopped", problem.limit))
         .notes.push_back({"help: raise --max-states, or let sensed knowledge be forgotten by moving actions "
                           "(fewer `persist` declarations) so the FOE stays small",
                           std::nullopt});
     return;
   }
   std::vector<std::string> path;
-  for (kb::RoleId role : problem.path) path.push_back(model_->role_name(role));
-  Diagnostic& d = diagnostics_->error(fmt::format("the KB is inconsistent: a reachable state knows both `{}` and `{}`, which are disjoint",
-                                                  model_->concept_name(problem.clash.first),
-                                                  model_->concept_name(problem.clash.second)));
+  for (kb::RoleId role : problem.path) path.push_back(model.role_name(role));
+  Diagnostic& d = diagnostics.error(fmt::format("the KB is inconsistent: a reachable state knows both `{}` and `{}`, which are disjoint",
+                                                model.concept_name(problem.clash.first),
+                                                model.concept_name(problem.clash.second)));
   d.notes.push_back({path.empty() ? std::string("in the initial state")
                                   : fmt::format("path from init: {}", fmt::join(path, ", ")),
                      std::nullopt});
-  d.notes.push_back({fmt::format("`{}` is declared here", model_->concept_name(problem.clash.first)),
-                     model_->concepts[problem.clash.first].loc});
-  d.notes.push_back({fmt::format("`{}` is declared here", model_->concept_name(problem.clash.second)),
-                     model_->concepts[problem.clash.second].loc});
+  d.notes.push_back({fmt::format("`{}` is declared here", model.concept_name(problem.clash.first)),
+                     model.concepts[problem.clash.first].loc});
+  d.notes.push_back({fmt::format("`{}` is declared here", model.concept_name(problem.clash.second)),
+                     model.concepts[problem.clash.second].loc});
 }
 
 void Compilation::warn_unused_actions() {

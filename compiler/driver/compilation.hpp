@@ -43,8 +43,6 @@ class Compilation {
   // Creates the FOE rooted at `init` (the KB's init unless overridden);
   // `build_whole` expands all of it.
   bool make_foe(const std::optional<kb::Expr>& init_override, bool build_whole, std::size_t max_states);
-  // Reports a Foe::Problem (clash, state limit) as a diagnostic.
-  void report_foe_problem();
   // Warnings that need the whole FOE: actions it never uses.
   void warn_unused_actions();
 
@@ -71,6 +69,9 @@ class Compilation {
   std::vector<PhaseTime> times_;
   std::vector<FileId> main_files_;
 };
+
+// Reports why an FOE stopped (a clash with its path, the state limit).
+void report_foe_problem(const foe::Problem& problem, const kb::Model& model, DiagnosticEngine& diagnostics);
 
 // Scope timer that adds to a Compilation's phase times.
 class PhaseTimer {

@@ -81,20 +81,7 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
   std::optional<planner::PlanTree> tree = foe.problem() ? std::nullopt : search.plan(0, value);
   if (!tree) {
     // The FOE stopped: a clash or the state limit.
-    if (foe.problem()) {
-      const foe::Problem& problem = *foe.problem();
-      if (problem.kind == foe::Problem::Kind::state_limit) {
-        diagnostics.error(fmt::format("planning for `{}` built more than {} FOE states; stopped", request.goal_text, problem.limit))
-            .notes.push_back({"help: raise --max-states", std::nullopt});
-      } else {
-        std::vector<std::string> path;
-        for (kb::RoleId role : problem.path) path.push_back(compilation_.model().role_name(role));
-        diagnostics.error(fmt::format("the KB is inconsistent: a reachable state knows both `{}` and `{}`, which are disjoint",
-                                      compilation_.model().concept_name(problem.clash.first),
-                                      compilation_.model().concept_name(problem.clash.second)))
-            .notes.push_back({fmt::format("path from the initial state: {}", fmt::join(path, ", ")), std::nullopt});
-      }
-    }
+    if (foe.problem()) report_foe_problem(*foe.problem(), compilation_.model(), diagnostics);
     return std::nullopt;
   }
   if (value.success <= 0) {

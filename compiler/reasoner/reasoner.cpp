@@ -266,24 +266,20 @@ void Reasoner::index_rule(const CompiledRule& rule, std::uint32_t id, std::vecto
   if (rule.lhs.atoms.empty() || !rule.lhs.alls.empty() || !rule.lhs.fills.empty()) structural.push_back(id);
 }
 
+std::vector<std::pair<RoleId, NfId>> Reasoner::normalized_alls(const kb::Expr& expr) {
+  // Elaboration has merged the ALL restrictions of one role already.
+  std::vector<std::pair<RoleId, NfId>> alls;
+  for (const kb::All& all : expr.alls) alls.emplace_back(all.role, normalize(all.filler));
+  std::sort(alls.begin(), alls.end());
+  return alls;
+}
+
 Reasoner::Condition Reasoner::compile_condition(const kb::Expr& expr) {
-  Condition condition;
-  condition.atoms = expr.atoms;
-  for (const kb::All& all : expr.alls) condition.alls.emplace_back(all.role, normalize(all.filler));
-  std::sort(condition.alls.begin(), condition.alls.end());
-  condition.fills = expr.fills;
-  condition.not_known = expr.not_known;
-  return condition;
+  return {expr.atoms, normalized_alls(expr), expr.fills, expr.not_known};
 }
 
 Reasoner::Conclusion Reasoner::compile_conclusion(const kb::Expr& expr) {
-  Conclusion conclusion;
-  conclusion.atoms = expr.atoms;
-  for (const kb::All& all : expr.alls) conclusion.alls.emplace_back(all.role, normalize(all.filler));
-  std::sort(conclusion.alls.begin(), conclusion.alls.end());
-  conclusion.fills = expr.fills;
-  conclusion.kappas = expr.kappas;
-  return conclusion;
+  return {expr.atoms, normalized_alls(expr), expr.fills, expr.kappas};
 }
 
 const Reasoner::Told& Reasoner::told(ConceptId c) {

@@ -101,6 +101,7 @@ class Reasoner {
   };
   class Closure;
 
+  std::vector<std::pair<RoleId, NfId>> normalized_alls(const kb::Expr& expr);
   Condition compile_condition(const kb::Expr& expr);
   Conclusion compile_conclusion(const kb::Expr& expr);
   const Told& told(ConceptId c);
