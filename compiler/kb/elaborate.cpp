@@ -6,34 +6,10 @@
 #include <map>
 
 #include "kb/checks.hpp"
+#include "kb/resolve.hpp"
 
 namespace tino::kb {
 namespace {
-
-// Where an expression appears decides which constructs it may use.
-enum class Side {
-  rule_lhs,   // notₖ allowed; ∀ only over static roles
-  rule_rhs,   // ∃ₖ allowed
-  plain,      // TBox, init, goals, individuals: no hooks
-};
-
-std::string_view side_name(Side side) {
-  switch (side) {
-    case Side::rule_lhs: return "the left side of a rule";
-    case Side::rule_rhs: return "the right side of a rule";
-    case Side::plain: return "this expression";
-  }
-  return "";
-}
-
-template <typename Map>
-std::vector<std::string> keys_of(const Map& map) {
-  std::vector<std::string> keys;
-  keys.reserve(map.size());
-  for (const auto& [key, value] : map) keys.push_back(key);
-  std::sort(keys.begin(), keys.end());
-  return keys;
-}
 
 class Elaborator {
  public:
@@ -58,13 +34,6 @@ class Elaborator {
     return std::move(model_);
   }
 
-  // Used for --goal/--init against a finished model.
-  Elaborator(const Model& model, DiagnosticEngine& diagnostics) : diagnostics_(diagnostics), model_(model) {}
-  std::optional<Expr> resolve_plain(const ast::Conjunction& expr) {
-    Expr resolved = resolve(expr, Side::plain);
-    if (diagnostics_.has_errors()) return std::nullopt;
-    return resolved;
-  }
 
  private:
   // ---- pass 1: declarations ------------------------------------------------
@@ -232,7 +201,7 @@ class Elaborator {
   void define_told(const ast::Identifier& name, const ast::Conjunction& expr) {
     auto id = model_.find_concept(name.text);
     if (!id) return;  // reported in pass 1
-    Expr resolved = resolve(expr, Side::plain);
+    Expr resolved = resolver_.resolve(expr, ExpressionResolver::Side::plain);
     if (model_.concepts[*id].loc != name.loc) return;  // a duplicate; reported in pass 1
     model_.told[*id] = std::move(resolved);
   }
@@ -240,7 +209,7 @@ class Elaborator {
   void define_statement(const ast::Disjoint& s) {
     std::vector<ConceptId> group;
     for (const auto& name : s.names) {
-      auto id = lookup_concept(name);
+      auto id = resolver_.lookup_concept(name);
       if (!id) continue;
       if (model_.concepts[*id].kind == ConceptKind::defined) {
         diagnostics_.error(fmt::format("`disjoint` needs primitive concepts, but `{}` is defined", name.text), name.loc)
@@ -258,11 +227,11 @@ class Elaborator {
     if (!s.description) return;
     auto id = model_.individual_by_name.find(s.name.text);
     if (id == model_.individual_by_name.end()) return;
-    model_.individual_descriptions.emplace_back(id->second, resolve(*s.description, Side::plain));
+    model_.individual_descriptions.emplace_back(id->second, resolver_.resolve(*s.description, ExpressionResolver::Side::plain));
   }
 
   void define_statement(const ast::Rule& s) {
-    Rule rule{resolve(s.lhs, Side::rule_lhs), resolve(s.rhs, Side::rule_rhs), s.loc, RuleOrigin::user};
+    Rule rule{resolver_.resolve(s.lhs, ExpressionResolver::Side::rule_lhs), resolver_.resolve(s.rhs, ExpressionResolver::Side::rule_rhs), s.loc, RuleOrigin::user};
     check_not_known_rule(rule);
     model_.rules.push_back(std::move(rule));
   }
@@ -283,7 +252,7 @@ class Elaborator {
   }
 
   void define_statement(const ast::SenseRule& s) {
-    auto action = lookup_action(s.action);
+    auto action = resolver_.lookup_action(s.action);
     if (!action) return;
     const Action& sensing = model_.actions[*action];
     if (sensing.kind != ActionKind::sensing) {
@@ -291,7 +260,7 @@ class Elaborator {
           .notes.push_back({"declared here", sensing.loc});
       return;
     }
-    Expr condition = resolve(s.condition, Side::rule_lhs);
+    Expr condition = resolver_.resolve(s.condition, ExpressionResolver::Side::rule_lhs);
     condition.not_known.push_back(sensing.proposition);
     for (RoleId role : {sensing.role, sensing.negative_role}) {
       Expr rhs;
@@ -304,7 +273,7 @@ class Elaborator {
   void define_statement(const ast::Persist& s) {
     std::vector<RoleId> roles;
     for (const auto& ref : s.actions) {
-      auto resolved = resolve_role(ref, /*allow_both_outcomes=*/true);
+      auto resolved = resolver_.resolve_role(ref, /*allow_both_outcomes=*/true);
       if (!resolved) continue;
       for (RoleId role : *resolved) {
         if (!model_.roles[role].is_action()) {
@@ -315,7 +284,7 @@ class Elaborator {
       }
     }
     for (const auto& name : s.concepts) {
-      auto id = lookup_concept(name);
+      auto id = resolver_.lookup_concept(name);
       if (!id) continue;
       model_.persistences.push_back({*id, s.scope == ast::PersistScope::all_moving,
                                      s.scope == ast::PersistScope::all_actions, roles, name.loc});
@@ -325,11 +294,11 @@ class Elaborator {
   // C ⊑ A₁ ⊔ … ⊔ Aₙ becomes, for each i, C ⊓ not-A₁ ⊓ … (without i) ↦ Aᵢ
   // (6.4.2, footnote 3), which needs every not-Aⱼ to be a concept of the KB.
   void define_statement(const ast::Disjunction& s) {
-    Expr condition = resolve(s.condition, Side::plain);
+    Expr condition = resolver_.resolve(s.condition, ExpressionResolver::Side::plain);
     std::vector<ConceptId> alternatives;
     std::vector<ConceptId> complements;
     for (const auto& alternative : s.alternatives) {
-      auto id = lookup_concept(alternative.name);
+      auto id = resolver_.lookup_concept(alternative.name);
       if (!id) continue;
       auto complement = model_.concepts[*id].complement;
       if (!complement) {
@@ -362,7 +331,7 @@ class Elaborator {
           .notes.push_back({"first described here", model_.init->loc});
       return;
     }
-    model_.init = resolve(s.description, Side::plain);
+    model_.init = resolver_.resolve(s.description, ExpressionResolver::Side::plain);
     model_.init->loc = s.loc;
     model_.init_text = to_string(model_, *model_.init);
   }
@@ -370,10 +339,10 @@ class Elaborator {
   void define_statement(const ast::Goal& s) {
     Goal goal;
     goal.name = s.name ? s.name->text : std::string();
-    goal.goal = resolve(s.goal, Side::plain);
+    goal.goal = resolver_.resolve(s.goal, ExpressionResolver::Side::plain);
     goal.text = to_string(model_, goal.goal);
     if (s.from) {
-      goal.from = resolve(*s.from, Side::plain);
+      goal.from = resolver_.resolve(*s.from, ExpressionResolver::Side::plain);
       goal.from_text = to_string(model_, *goal.from);
     }
     goal.loc = s.loc;
@@ -407,187 +376,9 @@ class Elaborator {
     }
   }
 
-  // ---- expressions -----------------------------------------------------------
-
-  Expr resolve(const ast::Conjunction& conjunction, Side side) {
-    Expr expr;
-    expr.loc = conjunction.loc;
-    add_terms(expr, conjunction, side);
-    normalize_order(expr);
-    return expr;
-  }
-
-  static void normalize_order(Expr& expr) {
-    auto sort_unique = [](auto& v) {
-      std::sort(v.begin(), v.end());
-      v.erase(std::unique(v.begin(), v.end()), v.end());
-    };
-    sort_unique(expr.atoms);
-    sort_unique(expr.fills);
-    sort_unique(expr.not_known);
-    sort_unique(expr.kappas);
-  }
-
-  void add_terms(Expr& expr, const ast::Conjunction& conjunction, Side side) {
-    for (const ast::Term& term : conjunction.terms) {
-      boost::apply_visitor([&](const auto& t) { add_term(expr, t, side); }, term);
-    }
-  }
-
-  void add_term(Expr&, const ast::Top&, Side) {}
-
-  void add_term(Expr& expr, const ast::ConceptName& term, Side) {
-    if (auto id = lookup_concept(term.name)) expr.atoms.push_back(*id);
-  }
-
-  void add_term(Expr& expr, const ast::x3::forward_ast<ast::Conjunction>& term, Side side) {
-    add_terms(expr, term.get(), side);
-  }
-
-  void add_term(Expr& expr, const ast::x3::forward_ast<ast::All>& term, Side side) {
-    const ast::All& all = term.get();
-    auto roles = resolve_role(all.role, /*allow_both_outcomes=*/false);
-    if (!roles) return;
-    RoleId role = roles->front();
-    if (side == Side::rule_lhs && model_.roles[role].is_action()) {
-      diagnostics_.error(fmt::format("`∀{}.…` over an action is allowed only on the right side of a rule", all.role.name.text),
-                         all.loc);
-      return;
-    }
-    // The filler may not use hooks: it describes another individual.
-    All resolved{role, resolve(all.filler, Side::plain)};
-    auto same_role = std::find_if(expr.alls.begin(), expr.alls.end(), [&](const All& a) { return a.role == role; });
-    if (same_role == expr.alls.end()) {
-      expr.alls.push_back(std::move(resolved));
-    } else {  // ∀R.C ⊓ ∀R.D is ∀R.(C ⊓ D)
-      merge(same_role->filler, resolved.filler);
-    }
-  }
-
-  static void merge(Expr& into, const Expr& from) {
-    into.atoms.insert(into.atoms.end(), from.atoms.begin(), from.atoms.end());
-    into.fills.insert(into.fills.end(), from.fills.begin(), from.fills.end());
-    for (const All& all : from.alls) {
-      auto same = std::find_if(into.alls.begin(), into.alls.end(), [&](const All& a) { return a.role == all.role; });
-      if (same == into.alls.end()) {
-        into.alls.push_back(all);
-      } else {
-        merge(same->filler, all.filler);
-      }
-    }
-    normalize_order(into);
-  }
-
-  void add_term(Expr& expr, const ast::Fills& term, Side) {
-    auto roles = resolve_role(term.role, false);
-    auto individual = lookup_individual(term.individual);
-    if (!roles || !individual) return;
-    if (model_.roles[roles->front()].is_action()) {
-      diagnostics_.error(fmt::format("`∃{}.{{{}}}` over an action is not supported: actions make their successor states with `∃ₖ`",
-                                     term.role.name.text, term.individual.text),
-                         term.loc)
-          .notes.push_back({"help: write `∃ₖ " + term.role.name.text + "` and the action's effects with `∀`", std::nullopt});
-      return;
-    }
-    expr.fills.emplace_back(roles->front(), *individual);
-  }
-
-  void add_term(Expr& expr, const ast::NotKnown& term, Side side) {
-    if (side != Side::rule_lhs) {
-      diagnostics_.error(fmt::format("`notₖ` is allowed only on the left side of a rule, not in {}", side_name(side)), term.loc);
-      return;
-    }
-    auto id = lookup_concept(term.proposition);
-    if (!id) return;
-    const Concept& concept_info = model_.concepts[*id];
-    if (!concept_info.complement) {
-      diagnostics_.error(fmt::format("`notₖ {}` needs a sensed proposition, but no sensing action senses `{}`",
-                                     term.proposition.text, term.proposition.text),
-                         term.loc);
-      return;
-    }
-    expr.not_known.push_back(*id);
-  }
-
-  void add_term(Expr& expr, const ast::Kappa& term, Side side) {
-    if (side != Side::rule_rhs) {
-      diagnostics_.error(fmt::format("`∃ₖ` is allowed only on the right side of a rule, not in {}", side_name(side)), term.loc);
-      return;
-    }
-    auto roles = resolve_role(term.action, false);
-    if (!roles) return;
-    if (!model_.roles[roles->front()].is_action()) {
-      diagnostics_.error(fmt::format("`∃ₖ` needs an action, but `{}` is a static role", term.action.name.text), term.loc);
-      return;
-    }
-    expr.kappas.push_back(roles->front());
-  }
-
-  // A role reference: a static role, a moving action, or a sensing action's
-  // outcome `R+` / `R-`. With allow_both_outcomes, a bare sensing action
-  // stands for both of its outcomes (persist ... through SenseOpenDoor4).
-  std::optional<std::vector<RoleId>> resolve_role(const ast::RoleRef& ref, bool allow_both_outcomes) {
-    const std::string& name = ref.name.text;
-    if (auto action = model_.action_by_name.find(name); action != model_.action_by_name.end()) {
-      const Action& a = model_.actions[action->second];
-      if (a.kind == ActionKind::moving) {
-        if (ref.polarity != ast::Polarity::none) {
-          diagnostics_.error(fmt::format("`{}` is a moving action: it has no `+`/`-` outcomes", name), ref.loc);
-          return std::nullopt;
-        }
-        return std::vector<RoleId>{a.role};
-      }
-      switch (ref.polarity) {
-        case ast::Polarity::positive: return std::vector<RoleId>{a.role};
-        case ast::Polarity::negative: return std::vector<RoleId>{a.negative_role};
-        case ast::Polarity::none:
-          if (allow_both_outcomes) return std::vector<RoleId>{a.role, a.negative_role};
-          diagnostics_.error(fmt::format("sensing action `{}` has two outcomes: write `{}+` or `{}-`", name, name, name), ref.loc);
-          return std::nullopt;
-      }
-    }
-    if (auto role = model_.role_by_name.find(name); role != model_.role_by_name.end() && !model_.roles[role->second].is_action()) {
-      if (ref.polarity != ast::Polarity::none) {
-        diagnostics_.error(fmt::format("`{}` is a static role: it has no `+`/`-` outcomes", name), ref.loc);
-        return std::nullopt;
-      }
-      return std::vector<RoleId>{role->second};
-    }
-    std::vector<std::string> candidates = keys_of(model_.action_by_name);
-    for (const Role& role : model_.roles) {
-      if (!role.is_action()) candidates.push_back(role.name);
-    }
-    unknown("action or role", ref.name, candidates);
-    return std::nullopt;
-  }
-
-  std::optional<ConceptId> lookup_concept(const ast::Identifier& name) {
-    if (auto id = model_.find_concept(name.text)) return id;
-    unknown("concept", name, keys_of(model_.concept_by_name));
-    return std::nullopt;
-  }
-
-  std::optional<ActionId> lookup_action(const ast::Identifier& name) {
-    if (auto it = model_.action_by_name.find(name.text); it != model_.action_by_name.end()) return it->second;
-    unknown("action", name, keys_of(model_.action_by_name));
-    return std::nullopt;
-  }
-
-  std::optional<IndividualId> lookup_individual(const ast::Identifier& name) {
-    if (auto it = model_.individual_by_name.find(name.text); it != model_.individual_by_name.end()) return it->second;
-    unknown("individual", name, keys_of(model_.individual_by_name));
-    return std::nullopt;
-  }
-
-  void unknown(std::string_view what, const ast::Identifier& name, const std::vector<std::string>& candidates) {
-    Diagnostic& d = diagnostics_.error(fmt::format("unknown {} `{}`", what, name.text), name.loc);
-    if (auto close = closest_name(name.text, candidates)) {
-      d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
-    }
-  }
-
   DiagnosticEngine& diagnostics_;
   Model model_;
+  ExpressionResolver resolver_{model_, diagnostics_};  // reads the names declared in pass 1
 };
 
 }  // namespace
@@ -597,7 +388,10 @@ std::optional<Model> elaborate(const ast::KnowledgeBase& kb, DiagnosticEngine& d
 }
 
 std::optional<Expr> resolve_expression(const Model& model, const ast::Conjunction& expr, DiagnosticEngine& diagnostics) {
-  return Elaborator(model, diagnostics).resolve_plain(expr);
+  std::size_t errors = diagnostics.error_count();
+  Expr resolved = ExpressionResolver(model, diagnostics).resolve(expr, ExpressionResolver::Side::plain);
+  if (diagnostics.error_count() > errors) return std::nullopt;
+  return resolved;
 }
 
 }  // namespace tino::kb
