@@ -148,7 +148,7 @@ init A;
   CHECK(contains(text, "= path from init: Go, Break"));
 }
 
-TEST_CASE("sensing keeps what was known (Γ_FR); moving keeps only what persists") {
+TEST_CASE("sensing keeps what was known (Γ_FR), moving keeps only what persists") {
   auto c = compile(R"(
 concept Here, There;
 moving Go;

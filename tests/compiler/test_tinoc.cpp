@@ -116,7 +116,7 @@ TEST_CASE("a failed run leaves no output file behind") {
   CHECK(fs::is_empty(dir));
 }
 
-TEST_CASE("--dot and --json write the FOE; --stats counts it") {
+TEST_CASE("--dot and --json write the FOE, --stats counts it") {
   fs::path dir = fresh_directory("foe");
   Run run = tinoc("kb/two-doors.kb --dot " + (dir / "foe.dot").string() + " --json " + (dir / "foe.json").string() +
                   " --stats -o " + dir.string());

@@ -37,7 +37,7 @@ SimulationOptions tracing_to(std::string path) {
 World office() { return World(map::load_map(TINO_SOURCE_DIR "/kb/office.map")); }
 }  // namespace
 
-TEST_CASE("server phases: sync echoes, identity, OPEN, CLOSE; IDs 0-2 change meaning once connected") {
+TEST_CASE("server phases: sync echoes, identity, OPEN, CLOSE, and IDs 0-2 change meaning once connected") {
   Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, named("robbie"));
   pioneer::RateLimitedLog log({}, std::chrono::milliseconds(1000));
   ServerProtocol server(s, log);
