@@ -6,6 +6,21 @@ include(doctest)
 # One doctest executable; every TEST_CASE becomes its own CTest test.
 function(tino_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
+  # doctest_discover_tests splits test names at ';': the halves would match no
+  # test case and "pass" without running anything. Refuse such names.
+  foreach(source IN LISTS T_SOURCES)
+    if(IS_ABSOLUTE ${source})
+      set(path ${source})
+    else()
+      set(path ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+    endif()
+    if(EXISTS ${path})
+      file(STRINGS ${path} bad_names REGEX "TEST_CASE\\(\"[^\"]*;")
+      if(bad_names)
+        message(FATAL_ERROR "${path}: a doctest test name contains ';', which CTest cannot run: ${bad_names}")
+      endif()
+    endif()
+  endforeach()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE doctest::doctest ${T_LIBS})
   target_compile_definitions(${name} PRIVATE
