@@ -1,8 +1,9 @@
 // Golden tests against the thesis: the plans tinoc extracts have the
 // structure of the published listings (sections 8.1.4, 8.2, 8.3 and Fig. 6.4):
 // the same actions in the same order on every branch, FAIL where they have
-// FAIL. The listings below are copied from the thesis (the seed text); both
-// sides are compared after the thesis's own abbreviations are normalised.
+// FAIL. The listings are the seed's text verbatim (tests/codegen/thesis_plans),
+// Fig. 6.4 b) is transcribed from the figure; both sides are compared after
+// the thesis's own abbreviations are normalised.
 
 #include <doctest/doctest.h>
 
@@ -11,6 +12,7 @@
 
 #include "codegen/emit.hpp"
 #include "codegen/names.hpp"
+#include "codegen/thesis_plans.hpp"
 #include "compile_helpers.hpp"
 #include "driver/planning.hpp"
 
@@ -54,28 +56,7 @@ std::string thesis(const char* listing) { return tino::codegen::normalise_colber
 TEST_CASE("Room12 from Corridor1: the plan of section 8.1.4, weak, success 3/4, expected cost 4.75") {
   auto p = plan_for("kb/office.kb", "Room12");
   REQUIRE(p.plans.size() == 1);
-  CHECK(colbert(p.plans[0]) == thesis(R"(
-act COND_PLAN_FOR_Room12()
-{
-  start FOLLOWC1D4;
-  start SENSEPEND4;
-  if (SENSEPEND4_T) {
-    start ENTERD4;
-  }
-  else {
-    start FOLLOWC1C5;
-    start FOLLOWC5C7;
-    start FOLLOWC7D8;
-    start SENSEPEND8;
-    if (SENSEPEND8_T) {
-      start ENTERD8;
-    }
-    else {
-      start FAIL;
-    }
-  }
-}
-)"));
+  CHECK(colbert(p.plans[0]) == thesis(tino::testing::seed_room12_listing));
   const auto& plan = p.plans[0].plan;
   CHECK_FALSE(plan.strong);
   CHECK(plan.success_probability == doctest::Approx(0.75));
@@ -94,42 +75,7 @@ act COND_PLAN_FOR_Room12()
 TEST_CASE("Room13 from Room12: the plan of section 8.2, with two doors out of Room12") {
   auto p = plan_for("kb/office.kb", "Room13", "Room12");
   REQUIRE(p.plans.size() == 1);
-  CHECK(colbert(p.plans[0]) == thesis(R"(
-act COND_PLAN_FOR_Room13()
-{
-  start SENSEPEND4;
-  if (SENSEPEND4_T) {
-    start EXITD4;
-    start FOLLOWC1C5;
-    start FOLLOWC5D6;
-    start SENSEPEND6;
-    if (SENSEPEND6_T) {
-      start ENTERD6;
-    }
-    else {
-      start FAIL;
-    }
-  }
-  else {
-    start SENSEPEND8;
-    if (SENSEPEND8_T) {
-      start EXITD8;
-      start FOLLOWC7C5;
-      start FOLLOWC5D6;
-      start SENSEPEND6;
-      if (SENSEPEND6_T) {
-        start ENTERD6;
-      }
-      else {
-        start FAIL;
-      }
-    }
-    else {
-      start FAIL;
-    }
-  }
-}
-)"));
+  CHECK(colbert(p.plans[0]) == thesis(tino::testing::seed_room13_listing));
   CHECK(p.plans[0].plan.success_probability == doctest::Approx(3.0 / 8.0));
 }
 
@@ -137,66 +83,14 @@ TEST_CASE("Corridor1 ⊓ LightRoom10Off from Corridor1: the light check of secti
   auto p = plan_for("kb/surveillance.kb", "Corridor1 ⊓ LightRoom10Off", "Corridor1");
   REQUIRE(p.plans.size() == 1);
   CHECK(p.plans[0].plan.goal_name == "LightRoom10Off");
-  CHECK(colbert(p.plans[0]) == thesis(R"(
-act COND_PLAN_FOR_LightRoom100ff()
-{
-  start FOLLOWC1D2;
-  start SENSEOPEN2;
-  if (SENSEOPEN2_T) {
-    start ENTERD2;
-    start DETECTLIGHT;
-    if (DETECTLIGHT_T) {
-      start FAIL;
-    }
-    else {
-      start EXITD2;
-    }
-  }
-  else {
-    start FAIL;
-  }
-}
-)"));
+  CHECK(colbert(p.plans[0]) == thesis(tino::testing::seed_light_room10_off_listing));
   CHECK(p.plans[0].plan.success_probability == doctest::Approx(0.25));
 }
 
 TEST_CASE("PkgRoom12 from Corridor1 ⊓ PkgRoom10: the mail delivery plan of section 8.3") {
   auto p = plan_for("kb/mail.kb", "PkgRoom12", "Corridor1 ⊓ PkgRoom10");
   REQUIRE(p.plans.size() == 1);
-  CHECK(colbert(p.plans[0]) == thesis(R"(
-act COND_PLAN_FOR_PkgRoom12()
-{
-  start FOLLOWC1D2;
-  start SENSEOPEND2;
-  if (SENSEOPEND2_T) {
-    start ENTERD2;
-    start PICKUP;
-    start EXITD2;
-    start FOLLOWC1D4;
-    start SENSEOPEND4;
-    if (SENSEOPEND4_T) {
-      start ENTERD4;
-      start PUTDOWN;
-    }
-    else {
-      start FOLLOWC1C5;
-      start FOLLOWC5C7;
-      start FOLLOWC7D8;
-      start SENSEOPEND8;
-      if (SENSEOPEND8_T) {
-        start ENTERD8;
-        start PUTDOWN;
-      }
-      else {
-        start FAIL;
-      }
-    }
-  }
-  else {
-    start FAIL;
-  }
-}
-)"));
+  CHECK(colbert(p.plans[0]) == thesis(tino::testing::seed_pkg_room12_listing));
   CHECK(p.plans[0].plan.success_probability == doctest::Approx(3.0 / 8.0));
 }
 
