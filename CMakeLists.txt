@@ -33,6 +33,9 @@ find_package(Threads REQUIRED)
 include(CTest)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TinoHelpers)
+# tino_add_activities, tino_add_vocabulary, tino_add_robot: the project builds
+# its own robots and tests with the functions its package gives users.
+include(TinoFunctions)
 
 # Each part of the architecture is a folder with its own CMakeLists.txt; the
 # order follows the data: grammar -> compiler -> runtime -> tests.
@@ -50,3 +53,5 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/examples/CMakeLists.txt)
   add_subdirectory(examples)
 endif()
+# The Tino:: targets, install rules and TinoConfig.cmake (docs/package.md).
+include(TinoPackage)

@@ -1,17 +1,17 @@
 # The surveillance examples of the thesis's section 8.2 (PATROL, LIGHTS_PATROL),
-# written by hand over the plans tinoc generates into generated/surveillance/.
-# Built only when that folder exists; until then (and as well), the same code
-# is built and tested against a fixture emitted from the thesis's plans built
-# by hand (tests/generated), so that it cannot rot.
+# written by hand over the plans tinoc makes of kb/surveillance.kb at build
+# time (tino_add_activities, as a user's project would). The same code is also
+# built and tested against a fixture emitted from the thesis's plans built by
+# hand (tests/generated), so that it cannot drift from the published plans.
+# examples/lab is a user's own project outside this tree (docs/package.md).
 find_package(CLI11 REQUIRED)
 
-# tino_add_patrol(<suffix> <label> <folder with surveillance_activities.{hpp,cpp}>)
-function(tino_add_patrol suffix label folder)
-  add_library(tino_patrol${suffix} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/patrol/patrol.cpp
-                                          ${folder}/surveillance_activities.cpp)
-  target_include_directories(tino_patrol${suffix} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${folder})
+# tino_add_patrol(<suffix> <label> <library of surveillance activities>)
+function(tino_add_patrol suffix label activities)
+  add_library(tino_patrol${suffix} STATIC ${CMAKE_CURRENT_SOURCE_DIR}/patrol/patrol.cpp)
+  target_include_directories(tino_patrol${suffix} PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
   target_compile_options(tino_patrol${suffix} PRIVATE -Wall -Wextra -Werror)
-  target_link_libraries(tino_patrol${suffix} PUBLIC tino_activity PRIVATE fmt::fmt)
+  target_link_libraries(tino_patrol${suffix} PUBLIC ${activities} tino_activity PRIVATE fmt::fmt)
   if(BUILD_TESTING)
     tino_add_test(tino_patrol${suffix}_tests
       SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/patrol/test_main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/patrol/patrol_test.cpp
@@ -21,12 +21,10 @@ function(tino_add_patrol suffix label folder)
   endif()
 endfunction()
 
-set(surveillance ${PROJECT_SOURCE_DIR}/generated/surveillance)
-if(EXISTS ${surveillance}/surveillance_activities.cpp)
-  tino_add_patrol("" "generated/surveillance" ${surveillance})
-  add_executable(tino-patrol patrol/run_patrol.cpp)
-  target_link_libraries(tino-patrol PRIVATE tino_patrol CLI11::CLI11 fmt::fmt)
-endif()
+tino_add_activities(tino_surveillance_activities KB ${PROJECT_SOURCE_DIR}/kb/surveillance.kb WEAK)
+tino_add_patrol("" "tinoc surveillance" tino_surveillance_activities)
+add_executable(tino-patrol patrol/run_patrol.cpp)
+target_link_libraries(tino-patrol PRIVATE tino_patrol CLI11::CLI11 fmt::fmt)
 
 if(BUILD_TESTING AND TARGET tino_emit_thesis_fixture)
   set(fixture_root ${CMAKE_CURRENT_BINARY_DIR}/fixtures)
@@ -36,7 +34,10 @@ if(BUILD_TESTING AND TARGET tino_emit_thesis_fixture)
     COMMAND tino_emit_thesis_fixture ${fixture_root} surveillance
     DEPENDS tino_emit_thesis_fixture
     COMMENT "Emitting the thesis fixture surveillance for the examples")
-  tino_add_patrol(_fixture "fixture surveillance" ${folder})
+  add_library(tino_surveillance_fixture_activities STATIC ${folder}/surveillance_activities.cpp)
+  target_include_directories(tino_surveillance_fixture_activities PUBLIC ${folder})
+  target_link_libraries(tino_surveillance_fixture_activities PUBLIC tino_activity)
+  tino_add_patrol(_fixture "fixture surveillance" tino_surveillance_fixture_activities)
   add_executable(tino-patrol-fixture patrol/run_patrol.cpp)
   target_link_libraries(tino-patrol-fixture PRIVATE tino_patrol_fixture CLI11::CLI11 fmt::fmt)
 endif()

@@ -1,5 +1,5 @@
 # The tinoc driver: the pipeline as a library (for tests) and the executable.
-add_library(tino_driver compilation.cpp planning.cpp output_files.cpp)
+add_library(tino_driver compilation.cpp planning.cpp output_files.cpp depfile.cpp)
 target_include_directories(tino_driver PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 target_link_libraries(tino_driver PUBLIC tino_frontend tino_kb tino_reasoner tino_foe tino_planner)
 

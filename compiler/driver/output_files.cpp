@@ -44,6 +44,7 @@ bool OutputFiles::commit(DiagnosticEngine& diagnostics) {
       discard();
       return false;
     }
+    written_.push_back(target.string());
   }
   std::fwrite(to_stdout.data(), 1, to_stdout.size(), stdout);
   return true;

@@ -18,10 +18,13 @@ class OutputFiles {
   // `name` is relative to the directory unless absolute.
   void add(std::string name, std::string text) { files_.emplace_back(std::move(name), std::move(text)); }
   bool commit(DiagnosticEngine& diagnostics);
+  // The paths commit() wrote, in the order they were added (not "-").
+  const std::vector<std::string>& written() const { return written_; }
 
  private:
   std::string directory_;
   std::vector<std::pair<std::string, std::string>> files_;
+  std::vector<std::string> written_;
 };
 
 }  // namespace tino::driver

@@ -13,6 +13,7 @@
 
 #include "codegen/emit.hpp"
 #include "driver/compilation.hpp"
+#include "driver/depfile.hpp"
 #include "driver/exit_codes.hpp"
 #include "driver/output_files.hpp"
 #include "driver/planning.hpp"
@@ -33,6 +34,7 @@ struct Options {
   std::string dot_path;
   std::string json_path;
   std::string output_dir;
+  std::string depfile_path;
   std::vector<std::string> emit;
   bool stats = false;
   bool check = false;
@@ -134,7 +136,9 @@ bool write_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const O
       }
     }
   }
-  return files.commit(diagnostics);
+  if (!files.commit(diagnostics)) return false;
+  return options.depfile_path.empty() ||
+         driver::write_depfile(options.depfile_path, files.written(), compilation.sources(), diagnostics);
 }
 
 void print_validation(const plan::ConditionalPlan& plan) {
@@ -226,6 +230,7 @@ int main(int argc, char** argv) {
   auto* strong = app.add_flag("--strong", options.strong, "fail unless every plan is strong");
   app.add_flag("--weak", options.weak, "accept weak plans without a warning")->excludes(strong);
   app.add_option("-o,--output", options.output_dir, "directory for the generated files (default generated/<kb name>/)");
+  app.add_option("--depfile", options.depfile_path, "also write FILE: the generated files' dependencies on every KB file read (Make syntax)");
   app.add_option("--emit", options.emit, "further outputs: colbert, plan-dot, json, fond-pddl; ast prints the parsed KB and stops")
       ->check(CLI::IsMember({"colbert", "plan-dot", "json", "fond-pddl", "ast"}))
       ->delimiter(',');

@@ -1,7 +1,7 @@
 #pragma once
 // The surveillance activities of the thesis's section 8.2, written by hand as
 // a user writes them, on top of the plans tinoc generates for the
-// surveillance KB (generated/surveillance/surveillance_activities.hpp):
+// surveillance KB (surveillance_activities.hpp, tinoc's from kb/surveillance.kb):
 //
 //   act PATROL()                          act LIGHTS_PATROL()
 //   {                                     {

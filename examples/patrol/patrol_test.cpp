@@ -1,6 +1,6 @@
 // PATROL and LIGHTS_PATROL over the generated surveillance plans, in a
 // scripted world, for a bounded number of rounds. TINO_PATROL_VARIANT names
-// the plans tested (generated/surveillance or the fixture).
+// the plans tested (tinoc's of kb/surveillance.kb, or the fixture).
 #include <doctest/doctest.h>
 
 #include <string>

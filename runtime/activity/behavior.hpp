@@ -1,6 +1,6 @@
 #pragma once
 // What an activity asks the robot to do: a behavior named by the runtime's
-// catalogue with its artifacts as strings (resolved to real behaviors and LPS
+// vocabulary with its artifacts as strings (resolved to real behaviors and LPS
 // artifacts by the executor), optionally as the binding of a KB action with
 // the planner's cost. Plain values: they are copied into requests and traces.
 

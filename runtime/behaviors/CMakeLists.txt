@@ -1,8 +1,10 @@
 # Saphira-style fuzzy behaviors on fuzzylite, the local perceptual space, and
-# the catalogue the executor makes behaviors from.
+# the behavior vocabulary the executor makes behaviors from.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(FUZZYLITE REQUIRED IMPORTED_TARGET fuzzylite)
+find_package(nlohmann_json 3.10 REQUIRED)
 
-add_library(tino_behaviors lps.cpp artifacts.cpp fuzzy_blender.cpp behaviors.cpp catalogue.cpp)
-target_include_directories(tino_behaviors PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(tino_behaviors PUBLIC tino_executor tino_map tino_pioneer PRIVATE PkgConfig::FUZZYLITE)
+add_library(tino_behaviors lps.cpp artifacts.cpp fuzzy_blender.cpp behaviors.cpp vocabulary.cpp standard_vocabulary.cpp
+                           manifest_writer.cpp)
+target_include_directories(tino_behaviors PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>)
+target_link_libraries(tino_behaviors PUBLIC tino_executor tino_map tino_pioneer PRIVATE PkgConfig::FUZZYLITE nlohmann_json::nlohmann_json)

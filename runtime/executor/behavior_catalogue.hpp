@@ -4,7 +4,8 @@
 // a running behavior steps once per cycle and says whether it is still at
 // work, reached its goal or gave up; how it moves the robot (fuzzy rules
 // blended into one velocity command, see runtime/behaviors) is the
-// catalogue's business.
+// catalogue's business: on the robot, behaviors::VocabularyCatalogue, the
+// behavior vocabulary bound to one robot's LPS and blender.
 
 #include <memory>
 #include <string>

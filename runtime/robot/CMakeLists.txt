@@ -1,11 +1,23 @@
-# The on-robot runtime: the controller (LPS, blender, catalogue, executor per
-# SIP cycle), the loop over a Pioneer link, and the tino-robot program.
+# The on-robot runtime: the controller (LPS, blender, behavior vocabulary,
+# executor per SIP cycle), the loop over a Pioneer link, the program every
+# robot shares (robot_program.hpp), and tino-robot.
 add_library(tino_robot_runtime controller.cpp link_runner.cpp)
-target_include_directories(tino_robot_runtime PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
+target_include_directories(tino_robot_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>)
 target_link_libraries(tino_robot_runtime PUBLIC tino_behaviors tino_executor tino_pioneer)
 
-# The program links the office KB's generated activities (generated/ is
-# tinoc's output, compiled here rather than edited).
-add_executable(tino-robot main.cpp ${PROJECT_SOURCE_DIR}/generated/office/office_activities.cpp)
-target_include_directories(tino-robot PRIVATE ${PROJECT_SOURCE_DIR}/generated/office)
-target_link_libraries(tino-robot PRIVATE tino_robot_runtime CLI11::CLI11)
+add_library(tino_robot_program robot_program.cpp robot_activities.cpp)
+target_link_libraries(tino_robot_program PUBLIC tino_robot_runtime PRIVATE CLI11::CLI11 fmt::fmt)
+
+# The thesis KBs whose bindings the standard vocabulary implements, compiled
+# by tinoc at build time; tests link them too. mail (PickUp, PutDown) and
+# surveillance (DetectLight) wait for those behaviors; robocup's are not a
+# Pioneer's.
+set(kb ${PROJECT_SOURCE_DIR}/kb)
+tino_add_activities(tino_office_activities KB ${kb}/office.kb WEAK)
+tino_add_activities(tino_two_doors_activities KB ${kb}/two-doors.kb WEAK)
+tino_add_activities(tino_two_doors_one_open_activities KB ${kb}/two-doors-one-open.kb WEAK)
+
+# The office's plans first: `-a COND_PLAN_FOR_Room12` is the office's.
+tino_add_robot(tino-robot
+  ACTIVITIES tino_office_activities tino_two_doors_activities tino_two_doors_one_open_activities
+  DEFAULT_MAP kb/office.map)

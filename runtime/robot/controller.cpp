@@ -2,11 +2,19 @@
 
 #include <numbers>
 
+#include "behaviors/standard_vocabulary.hpp"
+
 namespace tino::robot {
+
+Controller::Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, pioneer::RobotParams params,
+                       behaviors::Pose start, executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
+    : lps_(map, std::move(params), start),
+      catalogue_(vocabulary, lps_, blender_, tuning),
+      executor_(catalogue_, std::move(hooks)) {}
 
 Controller::Controller(const map::Map& map, pioneer::RobotParams params, behaviors::Pose start,
                        executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
-    : lps_(map, std::move(params), start), catalogue_(lps_, blender_, tuning), executor_(catalogue_, std::move(hooks)) {}
+    : Controller(map, behaviors::standard_vocabulary(), std::move(params), start, std::move(hooks), tuning) {}
 
 behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
   lps_.update(state);

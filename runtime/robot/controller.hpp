@@ -1,15 +1,16 @@
 #pragma once
 // One robot's runtime without I/O: the LPS, the fuzzy blender, the behavior
-// catalogue and the executor, advanced one cycle per robot state (one SIP).
+// vocabulary bound to them and the executor, advanced one cycle per robot
+// state (one SIP).
 // The caller owns the clock and the wire: the link runner (link_runner.hpp)
 // feeds it SIPs from a Pioneer, a lock-step test feeds it a Simulation.
 
 #include <cstdint>
 
 #include "activity/activity.hpp"
-#include "behaviors/catalogue.hpp"
 #include "behaviors/fuzzy_blender.hpp"
 #include "behaviors/lps.hpp"
+#include "behaviors/vocabulary.hpp"
 #include "executor/robot_executor.hpp"
 #include "map/map.hpp"
 #include "pioneer/robot_params.hpp"
@@ -19,8 +20,11 @@ namespace tino::robot {
 
 class Controller {
  public:
-  // `map` must outlive the controller; `start` is the robot's map pose where
-  // its odometry reads zero.
+  // `map` and `vocabulary` must outlive the controller; `start` is the
+  // robot's map pose where its odometry reads zero.
+  Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, pioneer::RobotParams params,
+             behaviors::Pose start, executor::ExecutorHooks hooks = {}, behaviors::BehaviorTuning tuning = {});
+  // With the standard vocabulary.
   Controller(const map::Map& map, pioneer::RobotParams params, behaviors::Pose start, executor::ExecutorHooks hooks = {},
              behaviors::BehaviorTuning tuning = {});
   Controller(const Controller&) = delete;
@@ -40,7 +44,7 @@ class Controller {
  private:
   behaviors::Lps lps_;
   behaviors::FuzzyBlender blender_;
-  behaviors::Catalogue catalogue_;
+  behaviors::VocabularyCatalogue catalogue_;
   executor::RobotExecutor executor_;
 };
 

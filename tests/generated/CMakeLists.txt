@@ -23,7 +23,7 @@ function(tino_add_generated_check name label folder source json namespace)
 endfunction()
 
 # A folder of tinoc's output: one <kb>_activities.{hpp,cpp} and one <kb>_plans.json
-# (<kb> as tinoc spells it in file names); the namespace is read from the header.
+# (<kb> as tinoc spells it in file names).
 file(GLOB generated_folders LIST_DIRECTORIES true CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/generated/*)
 list(SORT generated_folders)
 foreach(folder IN LISTS generated_folders)
@@ -39,16 +39,11 @@ foreach(folder IN LISTS generated_folders)
     message(WARNING "generated/${kb}/ should hold one *_activities.cpp and one *_plans.json: not checked")
     continue()
   endif()
-  string(REGEX REPLACE "\\.cpp$" ".hpp" header "${sources}")
-  set(namespace "")
-  if(EXISTS ${header})
-    file(STRINGS ${header} namespace_line REGEX "^namespace tino::generated::[A-Za-z0-9_]+ {$" LIMIT_COUNT 1)
-    string(REGEX REPLACE "^namespace (tino::generated::[A-Za-z0-9_]+) {$" "\\1" namespace "${namespace_line}")
-  endif()
-  if(namespace STREQUAL "")
-    message(WARNING "generated/${kb}/: no header with `namespace tino::generated::<kb> {` next to ${sources}: not checked")
-    continue()
-  endif()
+  # tinoc names the files after the KB's identifier and the namespace after
+  # it too (tino::generated::<identifier>, codegen/names.hpp).
+  get_filename_component(source_name ${sources} NAME)
+  string(REGEX REPLACE "_activities\\.cpp$" "" identifier "${source_name}")
+  set(namespace tino::generated::${identifier})
   string(MAKE_C_IDENTIFIER "tino_generated_${kb}_check" check_name)
   tino_add_generated_check(${check_name} generated/${kb} ${folder} ${sources} ${plans} ${namespace})
 endforeach()

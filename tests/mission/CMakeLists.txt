@@ -1,18 +1,16 @@
 # The behaviors in lock-step with the simulator, and the generated office plan
 # driving the simulated robot over the real link (label mission).
-set(office_generated ${PROJECT_SOURCE_DIR}/generated/office/office_activities.cpp)
-
+# The office's activities are tinoc's, built by tino_add_activities (runtime/robot).
+find_package(nlohmann_json 3.10 REQUIRED)
 tino_add_test(tino_behaviors_tests
-  SOURCES main.cpp test_units.cpp test_lockstep.cpp ${office_generated}
-  LIBS tino_robot_runtime tino_sim_core
+  SOURCES main.cpp test_units.cpp test_vocabulary.cpp test_lockstep.cpp
+  LIBS tino_robot_runtime tino_sim_core tino_office_activities nlohmann_json::nlohmann_json
   LABELS behaviors)
-target_include_directories(tino_behaviors_tests PRIVATE ${PROJECT_SOURCE_DIR}/generated/office)
 
 tino_add_test(tino_mission_tests
-  SOURCES main.cpp test_mission.cpp ${office_generated}
-  LIBS tino_robot_runtime tino_sim_core
+  SOURCES main.cpp test_mission.cpp
+  LIBS tino_robot_runtime tino_sim_core tino_office_activities
   LABELS mission)
-target_include_directories(tino_mission_tests PRIVATE ${PROJECT_SOURCE_DIR}/generated/office)
 # Each case runs a few to twenty seconds (more under ASan): a generous limit,
 # set on the cases doctest_discover_tests found (their list is defined by the
 # file it generates, read just before this one).

@@ -1,51 +1,69 @@
-// tino-robot: run a generated activity (a plan of the office KB) on a Pioneer
-// or on tino-sim. Connects over the Pioneer link, runs the activity with the
-// robot executor and the fuzzy behaviors, prints every action started and how
-// it ended, and exits 0 when the activity succeeded, 1 when it failed (or was
-// stopped by the time limit), 2 on bad arguments or no link, 130 on Ctrl-C.
+#include "robot/robot_program.hpp"
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <sstream>
+#include <stdexcept>
+#include <variant>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include "office_activities.hpp"
+#include "behaviors/standard_vocabulary.hpp"
 #include "pioneer/link.hpp"
 #include "robot/controller.hpp"
 #include "robot/link_runner.hpp"
+#include "robot/robot_activities.hpp"
+
+namespace tino::robot {
 
 namespace {
 
-int fail(const std::string& message) {
-  fmt::print(stderr, "tino-robot: error: {}\n", message);
+int fail(const RobotProgram& program, const std::string& message) {
+  fmt::print(stderr, "{}: error: {}\n", program.name, message);
   return 2;
 }
 
-std::optional<tino::behaviors::Pose> parse_pose(const std::string& text) {
+// The standard vocabulary and every library's, each registered on its own so
+// that a behavior two of them declare is refused with both names.
+behaviors::Vocabulary robot_vocabulary(const RobotProgram& program) {
+  behaviors::Vocabulary vocabulary(program.name);
+  vocabulary.merge(behaviors::standard_vocabulary());
+  for (const BehaviorLibrary& library : program.libraries) {
+    behaviors::Vocabulary own(library.name);
+    library.registration(own);
+    vocabulary.merge(own);
+  }
+  return vocabulary;
+}
+
+std::optional<behaviors::Pose> parse_pose(const std::string& text) {
   std::istringstream in(text);
   double x = 0, y = 0, th = 0;
   char c1 = 0, c2 = 0;
   if (!(in >> x >> c1 >> y >> c2 >> th) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof()) return std::nullopt;
-  return tino::behaviors::Pose{x, y, th * std::numbers::pi / 180};
+  return behaviors::Pose{x, y, th * std::numbers::pi / 180};
 }
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  using namespace tino;
-  CLI::App app{"tino-robot: run a generated activity on a Pioneer or tino-sim"};
-  std::string robot_uri = "tcp:127.0.0.1:8101", map_file = "kb/office.map", activity_name, start_text;
+int run_robot_program(int argc, char** argv, const RobotProgram& program) {
+  CLI::App app{program.name + ": run a generated activity on a Pioneer or tino-sim"};
+  std::string robot_uri = "tcp:127.0.0.1:8101", map_file = program.default_map, activity_name, start_text;
   double max_time_s = 600, connect_timeout_s = 10;
   bool list = false, quiet = false;
   app.add_option("-r,--robot", robot_uri, "serial:/dev/ttyS0[@baud] or tcp:host:port")->capture_default_str();
-  app.add_option("-m,--map", map_file, "the world map (2D-Map with Tino's corridors, rooms and doors)")->capture_default_str();
-  app.add_option("-a,--activity", activity_name, "the activity to run, e.g. COND_PLAN_FOR_Room12");
+  auto* map_option = app.add_option("-m,--map", map_file, "the world map (2D-Map with Tino's corridors, rooms and doors)");
+  if (program.default_map.empty())
+    map_option->required();
+  else
+    map_option->capture_default_str();
+  app.add_option("-a,--activity", activity_name, "the activity to run: NAME (the first KB's that has it) or KB:NAME");
   app.add_option("--start", start_text, "the robot's map pose x,y,th_deg where its odometry reads zero (default: the map's RobotHome)");
   app.add_option("--max-time", max_time_s, "seconds of robot time before the run is stopped")->capture_default_str();
   app.add_option("--timeout", connect_timeout_s, "seconds to wait for the connection")->capture_default_str();
-  app.add_flag("--list", list, "list the activities this program knows and exit");
+  app.add_flag("--list", list, "list the activities this program knows (as KB:NAME) and exit");
   app.add_flag("-q,--quiet", quiet, "print only the outcome");
   try {
     app.parse(argc, argv);
@@ -53,31 +71,39 @@ int main(int argc, char** argv) {
     return app.exit(e) == 0 ? 0 : 2;
   }
 
-  const auto& registry = generated::office::activities();
+  RobotActivities activities;
+  std::optional<behaviors::Vocabulary> vocabulary;
+  try {
+    for (const KbActivities& kb : program.kbs) activities.add(kb.kb, kb.registry());
+    vocabulary.emplace(robot_vocabulary(program));
+  } catch (const std::invalid_argument& e) {
+    return fail(program, e.what());
+  }
   if (list) {
-    for (const auto& name : registry.names()) fmt::print("{}\n", name);
+    for (const auto& name : activities.qualified_names()) fmt::print("{}\n", name);
     return 0;
   }
-  if (activity_name.empty()) return fail(fmt::format("--activity is required (known: {})", fmt::join(registry.names(), ", ")));
-  auto activity = registry.make(activity_name);
-  if (!activity)
-    return fail(fmt::format("no activity named `{}` (known: {})", activity_name, fmt::join(registry.names(), ", ")));
-  if (!(max_time_s > 0)) return fail("--max-time must be positive");
+  if (activity_name.empty())
+    return fail(program, fmt::format("--activity is required (known: {})", fmt::join(activities.qualified_names(), ", ")));
+  auto made = activities.make(activity_name);
+  if (const auto* why = std::get_if<std::string>(&made)) return fail(program, *why);
+  auto activity = std::move(std::get<activity::Activity>(made));
+  if (!(max_time_s > 0)) return fail(program, "--max-time must be positive");
 
   map::Map map;
   try {
     map = map::load_map(map_file);
   } catch (const std::exception& e) {
-    return fail(e.what());
+    return fail(program, e.what());
   }
-  behaviors::Pose start = robot::home_pose(map);
+  behaviors::Pose start = home_pose(map);
   if (!start_text.empty()) {
     const auto pose = parse_pose(start_text);
-    if (!pose) return fail(fmt::format("--start `{}`: expected x,y,th_deg", start_text));
+    if (!pose) return fail(program, fmt::format("--start `{}`: expected x,y,th_deg", start_text));
     start = *pose;
   }
   if (map.place_at(start.point()).empty())
-    return fail(fmt::format("the start pose ({:.0f}, {:.0f}) is in no room or corridor of {}", start.x_mm, start.y_mm, map_file));
+    return fail(program, fmt::format("the start pose ({:.0f}, {:.0f}) is in no room or corridor of {}", start.x_mm, start.y_mm, map_file));
 
   pioneer::LinkOptions options;
   options.uri = robot_uri;
@@ -85,11 +111,11 @@ int main(int argc, char** argv) {
   pioneer::Link link(options);
   const auto status = link.connect_and_wait(std::chrono::milliseconds(static_cast<long>(connect_timeout_s * 1000)));
   if (status != pioneer::LinkStatus::connected)
-    return fail(fmt::format("no connection to {}: {}", robot_uri,
+    return fail(program, fmt::format("no connection to {}: {}", robot_uri,
                             link.last_error().empty() ? std::string(pioneer::to_string(status)) : link.last_error()));
   const auto params = link.params();
   const auto identity = link.identity();
-  if (!params) return fail("the robot did not say what it is");
+  if (!params) return fail(program, "the robot did not say what it is");
   if (!quiet && identity)
     fmt::print("robot: {} ({} {}), {} sonars; map {}; start ({:.0f}, {:.0f}, {:.0f} deg) in {}\n", identity->name,
                identity->robot_class, identity->subclass, params->sonars.size(), map_file, start.x_mm, start.y_mm,
@@ -105,16 +131,16 @@ int main(int argc, char** argv) {
       fmt::print("{:6.1f} s  end   {}{}\n", entry.ended * 0.1, describe(entry), why.empty() ? "" : ": " + why);
     };
   }
-  robot::Controller controller(map, *params, start, hooks);
-  robot::RunLimits limits;
+  Controller controller(map, *vocabulary, *params, start, hooks);
+  RunLimits limits;
   limits.max_cycles = static_cast<std::uint64_t>(std::ceil(max_time_s * 10));
   limits.max_wall = std::chrono::hours(24);
-  robot::RunReport report;
+  RunReport report;
   try {
-    report = robot::run_on_link(link, controller, std::move(*activity), limits, [&] { return link.terminate_requested(); });
+    report = run_on_link(link, controller, std::move(activity), limits, [&] { return link.terminate_requested(); });
   } catch (const std::exception& e) {
     link.close();
-    fmt::print(stderr, "tino-robot: error: {} ended with an error: {}\n", activity_name, e.what());
+    fmt::print(stderr, "{}: error: {} ended with an error: {}\n", program.name, activity_name, e.what());
     return 1;
   }
   const auto pose = controller.lps().pose();
@@ -127,3 +153,5 @@ int main(int argc, char** argv) {
   if (report.stopped_because.rfind("the link", 0) == 0) return 2;
   return report.outcome == activity::Outcome::succeeded ? 0 : 1;
 }
+
+}  // namespace tino::robot
