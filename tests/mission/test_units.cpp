@@ -1,6 +1,6 @@
 // The parts of the behaviors without a simulator: artifacts from the map, the
-// LPS's frames, the fuzzy blender's answers to typical situations, and the
-// catalogue's diagnostics.
+// LPS's frames and the fuzzy blender's answers to typical situations (the
+// vocabulary's checks: test_vocabulary.cpp).
 #include <doctest/doctest.h>
 
 #include <cmath>
@@ -8,7 +8,6 @@
 #include <numbers>
 
 #include "behaviors/artifacts.hpp"
-#include "behaviors/catalogue.hpp"
 #include "behaviors/fuzzy_blender.hpp"
 #include "behaviors/lps.hpp"
 
@@ -159,44 +158,4 @@ TEST_CASE("fuzzy blender: facing turns on the spot and holds still once facing")
   auto hold = bench.blender.evaluate(bench.lps);
   CHECK(std::abs(hold.rot_vel_rad_s) < 1 * kDeg);
   CHECK(std::abs(hold.vel_mm_s) < 1);
-}
-
-TEST_CASE("catalogue: the office KB's bindings resolve, anything else is refused with a reason") {
-  const auto params = *pioneer::find_robot_params("pion1m");
-  Lps lps(office(), params, Pose{15000, 8000, std::numbers::pi});
-  FuzzyBlender blender;
-  Catalogue catalogue(lps, blender);
-  auto request = [](std::string name, std::vector<std::string> artifacts) {
-    activity::BehaviorRequest r;
-    r.behavior = {std::move(name), std::move(artifacts)};
-    return r;
-  };
-  CHECK(catalogue.make(request("FollowCorridor", {"Corridor1", "Door4"})));
-  CHECK(catalogue.make(request("FollowCorridor", {"Corridor1", "Corridor5"})));
-  CHECK(catalogue.make(request("EnterDoor", {"Door8"})));
-  CHECK(catalogue.make(request("ExitDoor", {"Door6"})));
-  CHECK(catalogue.make(request("GoTo", {"Room13"})));
-  CHECK(catalogue.make(request("AvoidObstacles", {})));
-  auto sensing = request("SenseDoor", {"Door4"});
-  sensing.proposition = "OpenDoor4";
-  CHECK(catalogue.make(sensing));
-
-  CHECK_THROWS_WITH_AS(catalogue.make(request("Fly", {})),
-                       "no behavior named `Fly` in the runtime's catalogue (known: AvoidObstacles, EnterDoor, ExitDoor, "
-                       "FollowCorridor, GoTo, SenseDoor, SenseOpenDoor)",
-                       std::invalid_argument);
-  CHECK_THROWS_WITH_AS(catalogue.make(request("EnterDoor", {})), "EnterDoor takes a door (1 artifact), not EnterDoor()",
-                       std::invalid_argument);
-  CHECK_THROWS_WITH_AS(catalogue.make(request("FollowCorridor", {"Corridor1", "Room12"})),
-                       "FollowCorridor(Corridor1, Room12): the map has no door or corridor named `Room12`", std::invalid_argument);
-  CHECK_THROWS_WITH_AS(catalogue.make(request("FollowCorridor", {"Corridor1", "Corridor1x"})),
-                       "FollowCorridor(Corridor1, Corridor1x): the map has no door or corridor named `Corridor1x`",
-                       std::invalid_argument);
-  CHECK_THROWS_AS(catalogue.make(request("FollowCorridor", {"Corridor1", "Door8"})), std::invalid_argument);
-  CHECK_THROWS_WITH_AS(catalogue.make(request("EnterDoor", {"Door99"})), "the map has no door named `Door99`",
-                       std::invalid_argument);
-  auto not_sensing = request("EnterDoor", {"Door4"});
-  not_sensing.proposition = "OpenDoor4";
-  CHECK_THROWS_WITH_AS(catalogue.make(not_sensing), "EnterDoor(Door4) senses nothing (asked for `OpenDoor4`)",
-                       std::invalid_argument);
 }
