@@ -123,7 +123,7 @@ TEST_CASE("vocabulary: unknown names, wrong arity, missing artifacts and wrong k
                   std::invalid_argument);
 }
 
-TEST_CASE("vocabulary: a user's library adds behaviors; a name registered twice or a bad declaration is refused") {
+TEST_CASE("vocabulary: a user's library adds behaviors, a name registered twice or a bad declaration is refused") {
   Vocabulary lab("test_lab");
   tino_register_behaviors_test_lab(lab);
   CHECK(lab.names() == std::vector<std::string>{"Say", "Wait"});
