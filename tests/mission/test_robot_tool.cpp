@@ -1,5 +1,6 @@
-// tino-robot as a user runs it: diagnostics and exit codes for bad input, and
-// the office plan on an in-process tino-sim (sped up) in two door worlds.
+// tino-robot as a user runs it: diagnostics and exit codes for bad input, the
+// office plan on an in-process tino-sim (sped up) in two door worlds, and
+// another KB's plan picked by `kb:NAME`.
 #include <doctest/doctest.h>
 
 #include <cstdlib>
@@ -43,7 +44,14 @@ TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: 
   CHECK(r.code == 2);
   r = run("--activity COND_PLAN_FOR_Room99");
   CHECK(r.code == 2);
-  CHECK(has(r, "tino-robot: error: no activity named `COND_PLAN_FOR_Room99` (known: COND_PLAN_FOR_Room12)"));
+  CHECK(has(r, "tino-robot: error: no activity named `COND_PLAN_FOR_Room99` (known: office:COND_PLAN_FOR_Room12, "
+               "two-doors:COND_PLAN_FOR_Room12, two-doors-one-open:COND_PLAN_FOR_Room12)"));
+  r = run("--activity mail:COND_PLAN_FOR_PkgRoom12");
+  CHECK(r.code == 2);
+  CHECK(has(r, "tino-robot: error: no KB named `mail` (known: office, two-doors, two-doors-one-open)"));
+  r = run("--activity two-doors:COND_PLAN_FOR_Room13");
+  CHECK(r.code == 2);
+  CHECK(has(r, "no activity named `two-doors:COND_PLAN_FOR_Room13`"));
   r = run("");
   CHECK(r.code == 2);
   CHECK(has(r, "--activity is required"));
@@ -63,7 +71,7 @@ TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: 
   CHECK(r.code == 2);
   r = run("--list");
   CHECK(r.code == 0);
-  CHECK(r.output == "COND_PLAN_FOR_Room12\n");
+  CHECK(r.output == "office:COND_PLAN_FOR_Room12\ntwo-doors:COND_PLAN_FOR_Room12\ntwo-doors-one-open:COND_PLAN_FOR_Room12\n");
 }
 
 TEST_CASE("tino-robot: the office plan into Room12 through Door4 on tino-sim") {
@@ -88,4 +96,17 @@ TEST_CASE("tino-robot: both doors closed - the plan fails and the exit code is 1
   CHECK(r.code == 1);
   CHECK(has(r, "COND_PLAN_FOR_Room12 failed after"));
   CHECK_FALSE(has(r, "start "));
+}
+
+TEST_CASE("tino-robot: another KB's plan by kb:NAME - two-doors-one-open's strong plan takes Door8 when Door4 is closed") {
+  auto sim = simulator(false, true);
+  const auto r = run("--robot tcp:127.0.0.1:" + std::to_string(sim->port()) +
+                     " --activity two-doors-one-open:COND_PLAN_FOR_Room12");
+  MESSAGE(r.output);
+  CHECK(r.code == 0);
+  CHECK(has(r, "end   SenseOpenDoor4 [SenseDoor(Door4)] OpenDoor4=false"));
+  CHECK(has(r, "start EnterD8 [EnterDoor(Door8)]"));
+  CHECK(has(r, "two-doors-one-open:COND_PLAN_FOR_Room12 succeeded after"));
+  const auto pose = sim->snapshot().truth.pose;
+  CHECK(map::load_map(TINO_SOURCE_DIR "/kb/office.map").find_room("Room12")->contains({pose.x_mm, pose.y_mm}));
 }
