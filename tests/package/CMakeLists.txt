@@ -3,7 +3,7 @@
 # and run its robot on tino-sim in every door world of its plan (label package).
 find_package(nlohmann_json 3.10 REQUIRED)
 tino_add_test(tino_package_tests
-  SOURCES main.cpp test_package.cpp
+  SOURCES main.cpp test_package.cpp test_depfile.cpp
   LIBS tino_sim_core nlohmann_json::nlohmann_json fmt::fmt
   LABELS package)
 # `cmake --install` needs every installed target built.

@@ -154,4 +154,19 @@ TEST_CASE("package: examples/lab built against the installed Tino reaches its go
   CHECK(r.output.find("error:") != std::string::npos);
   // Restored, it builds again (the edit re-ran tinoc, and so does the repair).
   CHECK(cmake(fmt::format("--build {}", quoted(build))).code == 0);
+
+  // find_package(Tino) against this build tree works as well: the targets
+  // where they were built, the functions and manifest from the sources.
+  const fs::path from_tree = work / "build-from-tree";
+  auto r2 = cmake(fmt::format("-S {} -B {} -G '{}' -DTino_DIR='{}' -DCMAKE_CXX_COMPILER='{}'{}", quoted(source),
+                              quoted(from_tree), TINO_PACKAGE_GENERATOR, TINO_BINARY_DIR, TINO_PACKAGE_CXX_COMPILER,
+                              std::string(TINO_PACKAGE_CXX_FLAGS).empty()
+                                  ? ""
+                                  : fmt::format(" '-DCMAKE_CXX_FLAGS={0}' '-DCMAKE_EXE_LINKER_FLAGS={0}'", TINO_PACKAGE_CXX_FLAGS)));
+  INFO(r2.output);
+  REQUIRE(r2.code == 0);
+  r2 = cmake(fmt::format("--build {} --target lab_behaviors_manifest", quoted(from_tree)));
+  INFO(r2.output);
+  CHECK(r2.code == 0);
+  CHECK(read(from_tree / "lab.vocabulary.json") == read(build / "lab.vocabulary.json"));
 }
