@@ -13,7 +13,8 @@ target_link_libraries(tino_robot_program PUBLIC tino_robot_runtime PRIVATE CLI11
 # surveillance (DetectLight) wait for those behaviors; robocup's are not a
 # Pioneer's.
 set(kb ${PROJECT_SOURCE_DIR}/kb)
-tino_add_activities(tino_office_activities KB ${kb}/office.kb WEAK)
+# The office's goal Room12 from Corridor1, and the patrol's leg to Room13.
+tino_add_activities(tino_office_activities KB ${kb}/office.kb TASKS Corridor1:Room12 Room12:Room13 WEAK)
 tino_add_activities(tino_two_doors_activities KB ${kb}/two-doors.kb WEAK)
 tino_add_activities(tino_two_doors_one_open_activities KB ${kb}/two-doors-one-open.kb WEAK)
 

@@ -45,7 +45,7 @@ TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: 
   r = run("--activity COND_PLAN_FOR_Room99");
   CHECK(r.code == 2);
   CHECK(has(r, "tino-robot: error: no activity named `COND_PLAN_FOR_Room99` (known: office:COND_PLAN_FOR_Room12, "
-               "two-doors:COND_PLAN_FOR_Room12, two-doors-one-open:COND_PLAN_FOR_Room12)"));
+               "office:COND_PLAN_FOR_Room13, two-doors:COND_PLAN_FOR_Room12, two-doors-one-open:COND_PLAN_FOR_Room12)"));
   r = run("--activity mail:COND_PLAN_FOR_PkgRoom12");
   CHECK(r.code == 2);
   CHECK(has(r, "tino-robot: error: no KB named `mail` (known: office, two-doors, two-doors-one-open)"));
@@ -71,7 +71,7 @@ TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: 
   CHECK(r.code == 2);
   r = run("--list");
   CHECK(r.code == 0);
-  CHECK(r.output == "office:COND_PLAN_FOR_Room12\ntwo-doors:COND_PLAN_FOR_Room12\ntwo-doors-one-open:COND_PLAN_FOR_Room12\n");
+  CHECK(r.output == "office:COND_PLAN_FOR_Room12\noffice:COND_PLAN_FOR_Room13\ntwo-doors:COND_PLAN_FOR_Room12\ntwo-doors-one-open:COND_PLAN_FOR_Room12\n");
 }
 
 TEST_CASE("tino-robot: the office plan into Room12 through Door4 on tino-sim") {
