@@ -55,10 +55,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   bool list = false, quiet = false;
   app.add_option("-r,--robot", robot_uri, "serial:/dev/ttyS0[@baud] or tcp:host:port")->capture_default_str();
   auto* map_option = app.add_option("-m,--map", map_file, "the world map (2D-Map with Tino's corridors, rooms and doors)");
-  if (program.default_map.empty())
-    map_option->required();
-  else
-    map_option->capture_default_str();
+  if (!program.default_map.empty()) map_option->capture_default_str();
   app.add_option("-a,--activity", activity_name, "the activity to run: NAME (the first KB's that has it) or KB:NAME");
   app.add_option("--start", start_text, "the robot's map pose x,y,th_deg where its odometry reads zero (default: the map's RobotHome)");
   app.add_option("--max-time", max_time_s, "seconds of robot time before the run is stopped")->capture_default_str();
@@ -89,6 +86,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   if (const auto* why = std::get_if<std::string>(&made)) return fail(program, *why);
   auto activity = std::move(std::get<activity::Activity>(made));
   if (!(max_time_s > 0)) return fail(program, "--max-time must be positive");
+  if (map_file.empty()) return fail(program, "--map is required (this program has no default map)");
 
   map::Map map;
   try {
