@@ -1,7 +1,8 @@
 # The Pioneer robot-server protocol: tino_pioneer_protocol is the wire code
 # both sides share (framing, commands, SIPs, unit tables, stream glue);
 # tino_pioneer is the client link the runtime uses.
-add_library(tino_pioneer_protocol packet.cpp command.cpp sip.cpp robot_params.cpp rate_limited_log.cpp)
+add_library(tino_pioneer_protocol packet.cpp command.cpp sip.cpp robot_params.cpp rate_limited_log.cpp
+  gripper.cpp simulator_packets.cpp)
 target_include_directories(tino_pioneer_protocol PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(tino_pioneer_protocol PUBLIC fmt::fmt Boost::headers Threads::Threads)
 

@@ -14,11 +14,13 @@ constexpr std::array kNames{
     Named{0, "PULSE"}, Named{1, "OPEN"}, Named{2, "CLOSE"}, Named{3, "POLLING"},
     Named{4, "ENABLE"}, Named{5, "SETA"}, Named{6, "SETV"}, Named{7, "SETO"},
     Named{8, "MOVE"}, Named{9, "ROTATE"}, Named{10, "SETRV"}, Named{11, "VEL"},
-    Named{12, "HEAD"}, Named{13, "DHEAD"}, Named{15, "SAY"}, Named{18, "CONFIG"},
+    Named{12, "HEAD"}, Named{13, "DHEAD"}, Named{15, "SAY"}, Named{17, "JOYINFO"}, Named{18, "CONFIG"},
     Named{19, "ENCODER"}, Named{21, "RVEL"}, Named{23, "SETRA"}, Named{28, "SONAR"},
     Named{29, "STOP"}, Named{30, "DIGOUT"}, Named{32, "VEL2"}, Named{33, "GRIPPER"},
+    Named{35, "ADSEL"}, Named{36, "GRIPPERVAL"}, Named{37, "GRIPPERPACREQUEST"}, Named{40, "IOREQUEST"},
     Named{44, "BUMPSTALL"}, Named{50, "HOSTBAUD"}, Named{55, "ESTOP"},
-    Named{62, "BATTERYINFO"}, Named{224, "SIM_SET_POSE"}, Named{225, "SIM_RESET"},
+    Named{62, "BATTERYINFO"}, Named{92, "SOUNDTOG"}, Named{214, "SAFETY_STATE_INFO"},
+    Named{224, "SIM_SET_POSE"}, Named{225, "SIM_RESET"},
     Named{237, "SIM_STAT"}, Named{239, "SIM_EXIT"},
 };
 

@@ -13,9 +13,10 @@ namespace tino::pioneer {
 
 enum class Command : std::uint8_t {
   pulse = 0, open = 1, close = 2, polling = 3, enable = 4, seta = 5, setv = 6, seto = 7,
-  move = 8, rotate = 9, setrv = 10, vel = 11, head = 12, dhead = 13, say = 15, config = 18,
-  encoder = 19, rvel = 21, setra = 23, sonar = 28, stop = 29, digout = 30, vel2 = 32,
-  gripper = 33, bumpstall = 44, hostbaud = 50, estop = 55, batteryinfo = 62,
+  move = 8, rotate = 9, setrv = 10, vel = 11, head = 12, dhead = 13, say = 15, joyinfo = 17,
+  config = 18, encoder = 19, rvel = 21, setra = 23, sonar = 28, stop = 29, digout = 30, vel2 = 32,
+  gripper = 33, adsel = 35, gripperval = 36, gripper_request = 37, iorequest = 40, bumpstall = 44,
+  hostbaud = 50, estop = 55, batteryinfo = 62, soundtog = 92, safety_state_info = 214,
   sim_set_pose = 224, sim_reset = 225, sim_stat = 237, sim_exit = 239,
 };
 // The sync phase uses the same numbers as PULSE, OPEN and CLOSE.

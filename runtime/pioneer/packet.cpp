@@ -138,6 +138,20 @@ bool PayloadReader::s8(std::int8_t& v) {
   v = static_cast<std::int8_t>(u);
   return true;
 }
+bool PayloadReader::u32(std::uint32_t& v) {
+  std::uint16_t lo = 0, hi = 0;
+  if (remaining() < 4) return false;
+  u16(lo);
+  u16(hi);
+  v = static_cast<std::uint32_t>(lo) | (static_cast<std::uint32_t>(hi) << 16);
+  return true;
+}
+bool PayloadReader::s32(std::int32_t& v) {
+  std::uint32_t u;
+  if (!u32(u)) return false;
+  v = static_cast<std::int32_t>(u);
+  return true;
+}
 bool PayloadReader::cstring(std::string& s) {
   if (remaining() == 0) return false;
   s.clear();

@@ -75,6 +75,8 @@ class PayloadWriter {
   void u16(std::uint16_t v) { bytes_.push_back(static_cast<std::uint8_t>(v & 0xFF)); bytes_.push_back(static_cast<std::uint8_t>(v >> 8)); }
   void s16(std::int16_t v) { u16(static_cast<std::uint16_t>(v)); }
   void s8(std::int8_t v) { u8(static_cast<std::uint8_t>(v)); }
+  void u32(std::uint32_t v) { u16(static_cast<std::uint16_t>(v & 0xFFFF)); u16(static_cast<std::uint16_t>(v >> 16)); }
+  void s32(std::int32_t v) { u32(static_cast<std::uint32_t>(v)); }
   void cstring(std::string_view s);  // NUL-terminated, as the server sends strings
   std::vector<std::uint8_t> take() { return std::move(bytes_); }
  private:
@@ -89,6 +91,8 @@ class PayloadReader {
   bool u16(std::uint16_t& v);
   bool s16(std::int16_t& v);
   bool s8(std::int8_t& v);
+  bool u32(std::uint32_t& v);
+  bool s32(std::int32_t& v);
   bool cstring(std::string& s);  // up to NUL or the end
  private:
   std::span<const std::uint8_t> bytes_;

@@ -12,12 +12,11 @@ RobotParams pioneer1(std::string subclass) {
   p.dist_conv_mm = 0.05066;
   p.vel_conv_mm_s = 2.5332;
   p.range_conv_mm = 0.1734;
-  p.diff_conv = 1.0 / 300;
+  p.diff_conv = 0.00333;
   p.vel2_divisor = 4;
   p.max_vel_mm_s = 400;
   p.max_rot_vel_deg_s = 100;
-  p.radius_mm = 230;  // 45 x 36 cm body
-  p.wheel_base_mm = 300;  // DiffConv 1/300 read as rad/s per mm/s of wheel difference
+  p.radius_mm = 220;
   // 15-bit range counts of 0.1734 mm reach 5.68 m; sonars of the day saw ~5 m.
   p.max_sonar_range_mm = 5000;
   p.sonars = {{100, 100, 90}, {120, 80, 30}, {130, 40, 15}, {130, 0, 0},
@@ -34,10 +33,11 @@ RobotParams p3dx_sh() {
   p.range_conv_mm = 1;
   p.diff_conv = 0.0056;
   p.vel2_divisor = 20;
-  p.max_vel_mm_s = 1500;
-  p.max_rot_vel_deg_s = 300;
-  p.radius_mm = 260;
-  p.wheel_base_mm = 2 / 0.0056;  // ARIA: rotvel = (R - L) / 2 * DiffConv
+  // ARIA's absolute maxima (MaxVelocity, MaxRVelocity); its TransVelMax and
+  // RotVelMax are 0 there, "take the firmware's".
+  p.max_vel_mm_s = 2200;
+  p.max_rot_vel_deg_s = 500;
+  p.radius_mm = 250;
   p.max_sonar_range_mm = 5000;
   p.sonars = {{69, 136, 90},     {114, 119, 50},   {148, 78, 30},    {166, 27, 10},
               {166, -27, -10},   {148, -78, -30},  {114, -119, -50}, {69, -136, -90},

@@ -70,7 +70,9 @@ bool SipInterpreter::apply(const RawSip& sip, RobotState& state, std::string& wh
   if (sip.tail.rot_vel_x10)
     state.rot_vel_rad_s = *sip.tail.rot_vel_x10 / 10.0 * std::numbers::pi / 180;
   else
-    state.rot_vel_rad_s = (state.right_vel_mm_s - state.left_vel_mm_s) / params_.wheel_base_mm;
+    state.rot_vel_rad_s = (state.right_vel_mm_s - state.left_vel_mm_s) / 2 * params_.diff_conv;  // as ARIA
+  state.gripper = sip.tail.analog_port ? std::optional(decode_gripper_switches(*sip.tail.analog_port)) : std::nullopt;
+  state.light_level = sip.tail.analog ? std::optional(*sip.tail.analog / 255.0) : std::nullopt;
   state.battery_v = sip.tail.battery_x10 ? *sip.tail.battery_x10 / 10.0 : sip.battery_dv / 10.0;
   state.left_stall = left_stall(sip.stall_bumpers);
   state.right_stall = right_stall(sip.stall_bumpers);

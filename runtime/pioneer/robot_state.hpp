@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "pioneer/gripper.hpp"
 #include "pioneer/robot_params.hpp"
 #include "pioneer/sip.hpp"
 
@@ -36,6 +37,11 @@ struct RobotState {
   bool moving = false;             // SIP id 0x33
   std::vector<SonarState> sonars;  // by index
   SipTail tail;
+  // What the behaviors read of the tail, without its wire details; absent
+  // when the robot does not send the bytes. The gripper's switches come from
+  // the byte ARIA's ArGripper reads them from (see pioneer/gripper.hpp).
+  std::optional<GripperSwitches> gripper;
+  std::optional<double> light_level;  // the analog input (a photocell): 0 dark to 1 (255)
 };
 
 class SipInterpreter {

@@ -27,7 +27,9 @@ struct SonarReading {
 };
 
 // Every field after the sonar readings is optional on the wire: a field is
-// present only if all fields before it are.
+// present only if all fields before it are. ARIA reads grip and analog_port
+// as one 16-bit word and a General-IO gripper's switches from its high byte,
+// analog_port (pioneer/gripper.hpp); analog is the user analog input.
 struct SipTail {
   std::optional<std::uint8_t> grip, analog_port, analog, digin, digout;
   std::optional<std::uint16_t> battery_x10;
