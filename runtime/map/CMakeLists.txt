@@ -3,3 +3,6 @@
 add_library(tino_map map.cpp tokens.cpp)
 target_include_directories(tino_map PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(tino_map PUBLIC fmt::fmt)
+
+# libFuzzer (clang, -DTINO_FUZZ=ON): the map reader on any bytes.
+tino_add_fuzzer(fuzz_map_reader SOURCES fuzz_map_reader.cpp LIBS tino_map)

@@ -175,6 +175,19 @@ class Parser {
         if (places.size() != 2)
           fail(fmt::format("TinoDoor \"{}\" needs \"joins=<place>,<place>\" in its description", c.label), c.line);
         map.doors.push_back({c.label, {{c.extra[0], c.extra[1]}, {c.extra[2], c.extra[3]}}, {places[0], places[1]}});
+      } else if (c.type == "TinoLight") {
+        claim(c);
+        const auto fields = description_fields(c.description);
+        const auto room = fields.find("room");
+        if (room == fields.end() || room->second.empty())
+          fail(fmt::format("TinoLight \"{}\" needs \"room=<room>\" in its description", c.label), c.line);
+        const auto state = fields.find("state");
+        if (state != fields.end() && state->second != "on" && state->second != "off")
+          fail(fmt::format("TinoLight \"{}\": state is `on` or `off`, not `{}`", c.label, state->second), c.line);
+        map.lights.push_back({c.label, room->second, {c.pose.x_mm, c.pose.y_mm}, state != fields.end() && state->second == "on"});
+      } else if (c.type == "TinoPackage") {
+        claim(c);
+        map.packages.push_back({c.label, {c.pose.x_mm, c.pose.y_mm}});
       }
     }
     for (const auto& d : map.doors) {
@@ -184,6 +197,20 @@ class Parser {
           fail(fmt::format("door \"{}\" joins `{}`, which is no TinoCorridor or TinoRoom of this map", d.name, place), c->line);
       if (d.width_mm() <= 0) fail(fmt::format("door \"{}\" has an empty gap", d.name), c->line);
     }
+    std::map<std::string, std::string, std::less<>> lit;  // room -> its light
+    for (const auto& l : map.lights) {
+      const int line = map.find_cairn(l.name)->line;
+      const Room* room = map.find_room(l.room);
+      if (!room) fail(fmt::format("light \"{}\" is in `{}`, which is no TinoRoom of this map", l.name, l.room), line);
+      if (!room->contains(l.where))
+        fail(fmt::format("light \"{}\" at ({}, {}) stands outside its room `{}`", l.name, l.where.x, l.where.y, l.room), line);
+      const auto [it, fresh] = lit.emplace(l.room, l.name);
+      if (!fresh) fail(fmt::format("`{}` has two lights, \"{}\" and \"{}\"", l.room, it->second, l.name), line);
+    }
+    for (const auto& p : map.packages)
+      if (map.place_at(p.where).empty())
+        fail(fmt::format("package \"{}\" at ({}, {}) lies in no room or corridor", p.name, p.where.x, p.where.y),
+             map.find_cairn(p.name)->line);
   }
 
   std::string_view text_, file_;
@@ -209,6 +236,14 @@ const Room* Map::find_room(std::string_view name) const {
 const Door* Map::find_door(std::string_view name) const {
   const auto it = std::find_if(doors.begin(), doors.end(), [&](const auto& d) { return d.name == name; });
   return it == doors.end() ? nullptr : &*it;
+}
+const Light* Map::light_of(std::string_view room) const {
+  const auto it = std::find_if(lights.begin(), lights.end(), [&](const auto& l) { return l.room == room; });
+  return it == lights.end() ? nullptr : &*it;
+}
+const Package* Map::find_package(std::string_view name) const {
+  const auto it = std::find_if(packages.begin(), packages.end(), [&](const auto& p) { return p.name == name; });
+  return it == packages.end() ? nullptr : &*it;
 }
 const Cairn* Map::find_cairn(std::string_view label) const {
   const auto it = std::find_if(cairns.begin(), cairns.end(), [&](const auto& c) { return c.label == label; });

@@ -6,6 +6,8 @@
 //   Cairn: TinoCorridor X Y Th "width=2000" ICON "Corridor1" x1 y1 x2 y2   (centre line)
 //   Cairn: TinoRoom     X Y Th ""           ICON "Room10"    x1 y1 x2 y2   (rectangle corners)
 //   Cairn: TinoDoor     X Y Th "joins=Corridor1,Room10" ICON "Door2" x1 y1 x2 y2  (gap ends)
+//   Cairn: TinoLight    X Y Th "room=Room10 state=on" ICON "LightRoom10"  (the lamp; off by default)
+//   Cairn: TinoPackage  X Y Th "" ICON "Package1"                          (where it lies)
 //
 // Extra values ride in the standard four trailing coordinates and the
 // description string, so ARIA's map reader and MobileSim load the file.
@@ -60,6 +62,19 @@ struct Door {
   double width_mm() const { return gap.length(); }
 };
 
+// A room's lamp, seen by the robot's photocell (DetectLight). One per room.
+struct Light {
+  std::string name;
+  std::string room;            // the TinoRoom it lights; the lamp stands inside it
+  Point where;
+  bool on = false;             // at the start of a run
+};
+// A package the robot can pick up with its gripper (PickUp/PutDown).
+struct Package {
+  std::string name;
+  Point where;                 // in a room or corridor of the map
+};
+
 struct Map {
   std::optional<Point> min_pos, max_pos, line_min_pos, line_max_pos;
   double resolution_mm = 0;
@@ -70,11 +85,15 @@ struct Map {
   std::vector<Corridor> corridors;
   std::vector<Room> rooms;
   std::vector<Door> doors;
+  std::vector<Light> lights;
+  std::vector<Package> packages;
 
   std::optional<Pose> robot_home() const;  // the first RobotHome, as MobileSim picks it
   const Corridor* find_corridor(std::string_view name) const;
   const Room* find_room(std::string_view name) const;
   const Door* find_door(std::string_view name) const;
+  const Light* light_of(std::string_view room) const;
+  const Package* find_package(std::string_view name) const;
   const Cairn* find_cairn(std::string_view label) const;
   // Bounding box of lines, points and Tino objects.
   std::pair<Point, Point> bounds() const;

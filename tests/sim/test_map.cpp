@@ -1,6 +1,12 @@
 #define DOCTEST_CONFIG_IMPLEMENT_WITH_MAIN
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
 #include "map/map.hpp"
 
 using namespace tino::map;
@@ -69,4 +75,40 @@ TEST_CASE("map errors name the file and the line") {
                            "Cairn: RobotHome 5090 3580 54 \"\" ICON \"Home\"\nLINES\n0 0 10260 0\n0 10080 10260 10080\nDATA\n");
   CHECK(m.lines.size() == 2);
   CHECK(m.robot_home()->th_deg == 54);
+}
+
+TEST_CASE("every map the project ships keeps to what ARIA's ArMap reads") {
+  // ArMap refuses a count header that is not a positive integer
+  // (`NumPoints: 0` included: "bad argument, should be one integer") and
+  // wants every custom Cairn type declared by a MapInfo line.
+  const std::set<std::string> aria_types{"RobotHome", "Goal", "GoalWithHeading", "Dock", "ForbiddenLine",
+                                         "ForbiddenArea", "Label"};
+  int maps = 0;
+  for (const auto* folder : {"kb", "examples", "tests/fuzz/seeds/fuzz_map_reader"}) {
+    const auto root = std::filesystem::path(TINO_SOURCE_DIR) / folder;
+    if (!std::filesystem::exists(root)) continue;
+    for (const auto& entry : std::filesystem::recursive_directory_iterator(root)) {
+      if (entry.path().extension() != ".map") continue;
+      CAPTURE(entry.path().string());
+      ++maps;
+      const auto m = load_map(entry.path());
+      std::ifstream in(entry.path());
+      std::string line;
+      while (std::getline(in, line)) {
+        if (!line.starts_with("Num")) continue;
+        const auto colon = line.find(':');
+        REQUIRE(colon != std::string::npos);
+        const auto value = std::stol(line.substr(colon + 1));
+        CHECK(value > 0);
+      }
+      for (const auto& c : m.cairns) {
+        if (aria_types.count(c.type)) continue;
+        const bool declared = std::any_of(m.map_info.begin(), m.map_info.end(), [&](const std::string& info) {
+          return info.find("Name=" + c.type + " ") != std::string::npos || info.ends_with("Name=" + c.type);
+        });
+        CHECK_MESSAGE(declared, "Cairn type " << c.type << " has no MapInfo declaration");
+      }
+    }
+  }
+  CHECK(maps >= 3);
 }
