@@ -81,7 +81,7 @@ void DiffDrive::step(double dt, const World& world) {
       const double vmax = limits_.max_vel_mm_s;
       const double l = std::clamp(left_target_, -vmax, vmax), r = std::clamp(right_target_, -vmax, vmax);
       v_des = (l + r) / 2;
-      w_des = (r - l) / params_.wheel_base_mm;
+      w_des = (r - l) / params_.effective_wheel_base_mm();
     } else {
       v_des = desired_vel();
       w_des = desired_rot_vel();
@@ -122,8 +122,8 @@ void DiffDrive::step(double dt, const World& world) {
     s.left_stall = s.right_stall = false;
     s.front_bumpers = s.rear_bumpers = 0;
   }
-  s.left_mm_s = s.vel_mm_s - s.rot_vel_rad_s * params_.wheel_base_mm / 2;
-  s.right_mm_s = s.vel_mm_s + s.rot_vel_rad_s * params_.wheel_base_mm / 2;
+  s.left_mm_s = s.vel_mm_s - s.rot_vel_rad_s * params_.effective_wheel_base_mm() / 2;
+  s.right_mm_s = s.vel_mm_s + s.rot_vel_rad_s * params_.effective_wheel_base_mm() / 2;
 }
 
 }  // namespace tino::sim

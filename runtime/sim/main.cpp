@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cmath>
 #include <numbers>
+#include <filesystem>
+#include <optional>
 #include <thread>
 
 #include <CLI/CLI.hpp>
@@ -26,13 +28,39 @@ int fail(const std::string& message) {
   return 2;
 }
 
+struct RobotSpec {
+  std::string subclass, name;
+};
+
+// MobileSim's `-r MODEL[:NAME]`.
+std::optional<RobotSpec> parse_robot(const std::string& text, std::string& error) {
+  const auto colon = text.find(':');
+  RobotSpec spec{text.substr(0, colon), colon == std::string::npos ? "" : text.substr(colon + 1)};
+  if (!tino::pioneer::find_robot_params(spec.subclass)) {
+    error = fmt::format("-r `{}`: unknown subclass `{}` (known: pion1m, pion1x, p3dx-sh)", text, spec.subclass);
+    return std::nullopt;
+  }
+  if (colon != std::string::npos && spec.name.empty()) {
+    error = fmt::format("-r `{}`: an empty robot name", text);
+    return std::nullopt;
+  }
+  return spec;
+}
+
+// FILE.svg for one robot, FILE-NAME.svg for each of several.
+std::string per_robot(const std::string& path, const std::string& name, bool several) {
+  if (path.empty() || !several) return path;
+  const std::filesystem::path p(path);
+  return (p.parent_path() / (p.stem().string() + "-" + name + p.extension().string())).string();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace tino;
   CLI::App app{"tino-sim: a simulated Pioneer robot speaking the robot-server protocol"};
   std::string map_file = "kb/office.map", subclass = "pion1m", name = "tino-sim", svg, trace, start;
-  std::vector<std::string> doors, door_changes, obstacles;
+  std::vector<std::string> doors, door_changes, obstacles, robots, lights, light_changes, packages;
   sim::ServerOptions server;
   sim::SimulationOptions options;
   double duration = 0;
@@ -40,6 +68,8 @@ int main(int argc, char** argv) {
   app.add_option("--map", map_file, "world in the 2D-Map format")->capture_default_str();
   app.add_option("--subclass", subclass, "robot subclass to announce: pion1m, pion1x or p3dx-sh")->capture_default_str();
   app.add_option("--name", name, "robot name to announce")->capture_default_str();
+  app.add_option("-r,--robot", robots,
+                 "a robot MODEL[:NAME] (pion1m, pion1x, p3dx-sh), repeated for several: one TCP port each from --port on");
   app.add_option("--host", server.host, "address to listen on (loopback unless you mean otherwise)")->capture_default_str();
   app.add_option("--port", server.port, "TCP port (0: any free port, printed)")->capture_default_str();
   app.add_flag("--no-tcp", no_tcp, "do not listen on TCP");
@@ -51,6 +81,9 @@ int main(int argc, char** argv) {
   app.add_option("--door", doors, "initial door state, e.g. Door4=closed (all doors start open)");
   app.add_option("--door-change", door_changes, "door change at a simulated time, e.g. 30:Door4=closed");
   app.add_option("--obstacle", obstacles, "a box the map does not know: x1,y1,x2,y2 (mm)");
+  app.add_option("--light", lights, "initial light state of a room, e.g. Room10=on (default: the map's, else off)");
+  app.add_option("--light-change", light_changes, "light change at a simulated time, e.g. 30:Room10=off");
+  app.add_option("--package", packages, "put a package in a room, e.g. Package1=Room12 (declares it if new)");
   app.add_option("--svg", svg, "write a picture of the world and the robot's path at exit");
   app.add_option("--trace", trace, "write the robot's poses, one line per SIP cycle");
   app.add_option("--duration", duration, "stop after this many simulated seconds (0: run until SIGINT/SIGTERM)");
@@ -61,14 +94,28 @@ int main(int argc, char** argv) {
   app.add_option("--sonar-noise", options.sonar.noise_sigma_mm, "sonar noise sigma (mm), plus 1% of the range")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  auto params = pioneer::find_robot_params(subclass);
-  if (!params) return fail(fmt::format("unknown subclass `{}` (known: pion1m, pion1x, p3dx-sh)", subclass));
+  std::vector<RobotSpec> specs;
+  std::string error;
+  for (const auto& r : robots) {
+    auto spec = parse_robot(r, error);
+    if (!spec) return fail(error);
+    specs.push_back(*spec);
+  }
+  if (specs.empty()) specs.push_back({subclass, name});
+  if (!pioneer::find_robot_params(specs[0].subclass))
+    return fail(fmt::format("unknown subclass `{}` (known: pion1m, pion1x, p3dx-sh)", specs[0].subclass));
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    if (specs[i].name.empty()) specs[i].name = specs.size() == 1 ? name : fmt::format("{}-{}", name, i + 1);
+  for (std::size_t i = 0; i < specs.size(); ++i)
+    for (std::size_t j = 0; j < i; ++j)
+      if (specs[i].name == specs[j].name) return fail(fmt::format("two robots named `{}`", specs[i].name));
   if (server.speed <= 0) return fail("--speed must be positive");
+  if (specs.size() > 1 && server.port > 0 && server.port + static_cast<int>(specs.size()) - 1 > 65535)
+    return fail(fmt::format("{} robots from port {} run past port 65535", specs.size(), server.port));
   if (no_tcp) server.port = -1;
   if (no_tcp && !server.pty) return fail("with --no-tcp, give --pty, or nothing can connect");
 
   sim::Scenario scenario;
-  std::string error;
   for (const auto& d : doors) {
     auto s = sim::parse_door_setting(d, error);
     if (!s) return fail(error);
@@ -84,6 +131,21 @@ int main(int argc, char** argv) {
     if (!box) return fail(error);
     scenario.obstacles.push_back(*box);
   }
+  for (const auto& l : lights) {
+    auto setting = sim::parse_light_setting(l, error);
+    if (!setting) return fail(error);
+    scenario.lights.push_back(*setting);
+  }
+  for (const auto& l : light_changes) {
+    auto change = sim::parse_light_change(l, error);
+    if (!change) return fail(error);
+    scenario.light_changes.push_back(*change);
+  }
+  for (const auto& p : packages) {
+    auto placement = sim::parse_package_placement(p, error);
+    if (!placement) return fail(error);
+    scenario.packages.push_back(*placement);
+  }
   if (!start.empty()) {
     const auto words = map::split_words(start, ",");
     std::vector<double> v;
@@ -96,27 +158,57 @@ int main(int argc, char** argv) {
   options.trace_path = trace;
 
   try {
-    sim::World world(map::load_map(map_file));
-    sim::SimServer sim_server(sim::Simulation(std::move(world), *params, scenario, options), server);
-    sim_server.start();
-    if (sim_server.port() >= 0) fmt::print("tino-sim: listening on tcp:{}:{}\n", server.host, sim_server.port());
-    if (server.pty) fmt::print("tino-sim: serving on serial:{}\n", server.pty_link.empty() ? sim_server.pty_path() : server.pty_link);
-    fmt::print("tino-sim: {} ({}) in {}, speed x{}\n", name, subclass, map_file, server.speed);
+    const map::Map world_map = map::load_map(map_file);
+    std::vector<map::Pose> homes;
+    for (const auto& c : world_map.cairns)
+      if (c.type == "RobotHome") homes.push_back(c.pose);
+    const bool several = specs.size() > 1;
+    std::vector<std::unique_ptr<sim::SimServer>> servers;
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      // Robot i starts at the map's i-th RobotHome (the first if there are
+      // fewer); the robots do not see each other (each has its own world).
+      sim::SimulationOptions robot_options = options;
+      robot_options.robot_name = specs[i].name;
+      robot_options.trace_path = per_robot(trace, specs[i].name, several);
+      if (i > 0 && i < homes.size())
+        robot_options.start = sim::Pose2{homes[i].x_mm, homes[i].y_mm, homes[i].th_deg * std::numbers::pi / 180};
+      else if (i > 0)
+        robot_options.start.reset();
+      sim::ServerOptions robot_server = server;
+      if (server.port > 0) robot_server.port = server.port + static_cast<int>(i);
+      if (i > 0) robot_server.pty = false;  // one pseudo-terminal, the first robot's
+      servers.push_back(std::make_unique<sim::SimServer>(
+          sim::Simulation(sim::World(world_map), *pioneer::find_robot_params(specs[i].subclass), scenario, robot_options),
+          robot_server));
+      servers.back()->start();
+      if (servers.back()->port() >= 0)
+        fmt::print("tino-sim: {} listening on tcp:{}:{}\n", specs[i].name, server.host, servers.back()->port());
+    }
+    if (server.pty)
+      fmt::print("tino-sim: serving on serial:{}\n", server.pty_link.empty() ? servers[0]->pty_path() : server.pty_link);
+    fmt::print("tino-sim: {} robot{} in {}, speed x{}\n", specs.size(), several ? "s" : "", map_file, server.speed);
     std::fflush(stdout);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);
-    while (!g_stop && (duration <= 0 || sim_server.snapshot().time_s < duration))
+    while (!g_stop && (duration <= 0 || servers[0]->snapshot().time_s < duration))
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
-    sim_server.stop();
-    if (!svg.empty()) {
-      std::string svg_text;
-      sim_server.with_simulation([&](sim::Simulation& s) { svg_text = sim::render_svg(s.world(), s.recorder(), s.params().radius_mm); });
-      if (!sim::write_text_file(svg, svg_text, error)) return fail(error);
-      fmt::print("tino-sim: wrote {}\n", svg);
+    for (auto& s : servers) s->stop();
+    for (std::size_t i = 0; i < servers.size(); ++i) {
+      const std::string svg_path = per_robot(svg, specs[i].name, several);
+      if (!svg_path.empty()) {
+        std::string svg_text;
+        servers[i]->with_simulation(
+            [&](sim::Simulation& s) { svg_text = sim::render_svg(s.world(), s.recorder(), s.params().radius_mm); });
+        if (!sim::write_text_file(svg_path, svg_text, error)) return fail(error);
+        fmt::print("tino-sim: wrote {}\n", svg_path);
+      }
+      const auto snap = servers[i]->snapshot();
+      fmt::print("tino-sim: {} stopped after {:.1f} s simulated, robot at ({:.0f}, {:.0f}) mm, {:.1f} deg\n",
+                 specs[i].name, snap.time_s, snap.truth.pose.x_mm, snap.truth.pose.y_mm,
+                 snap.truth.pose.th_rad * 180 / std::numbers::pi);
+      for (const auto& [package, place] : snap.packages)
+        fmt::print("tino-sim: {} package {} in {}\n", specs[i].name, package, place.empty() ? "no place" : place);
     }
-    const auto snap = sim_server.snapshot();
-    fmt::print("tino-sim: stopped after {:.1f} s simulated, robot at ({:.0f}, {:.0f}) mm, {:.1f} deg\n", snap.time_s,
-               snap.truth.pose.x_mm, snap.truth.pose.y_mm, snap.truth.pose.th_rad * 180 / std::numbers::pi);
   } catch (const std::exception& e) {
     return fail(e.what());
   }

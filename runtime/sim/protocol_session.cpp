@@ -2,6 +2,9 @@
 
 #include <fmt/format.h>
 
+#include "pioneer/gripper.hpp"
+#include "pioneer/simulator_packets.hpp"
+
 namespace tino::sim {
 
 using pioneer::Command;
@@ -43,6 +46,20 @@ void ServerProtocol::handle(const pioneer::Packet& packet, std::vector<pioneer::
     log_.log("unknown", fmt::format("ignoring unknown command {}", packet.id));
     return;
   }
+  if (packet.id == static_cast<std::uint8_t>(Command::sim_set_pose)) {
+    // Not a standard argument: a type byte 0 and three 4-byte ints (ArSimUtil).
+    const auto pose = pioneer::decode_sim_set_pose(packet);
+    if (!pose) {
+      ++counters_.malformed;
+      log_.log("malformed", fmt::format("ignoring SIM_SET_POSE with {} payload bytes {}: expected a 0 byte and "
+                                        "three 4-byte ints", packet.payload.size(), pioneer::hex(packet.payload)));
+      return;
+    }
+    ++counters_.commands;
+    robot_.set_true_pose(*pose);
+    if (on_command) on_command({packet.id, {}, {}});
+    return;
+  }
   auto decoded = pioneer::decode_command(packet);
   if (!decoded.command) {
     ++counters_.malformed;
@@ -58,11 +75,24 @@ void ServerProtocol::handle(const pioneer::Packet& packet, std::vector<pioneer::
       robot_.halt();
       phase_ = ServerPhase::sync0;
       break;
-    case Command::config:
+    case Command::config: replies.push_back(pioneer::encode_config(robot_.config())); break;
+    case Command::sim_stat: {
+      // None or 1: one packet; 2: one before every SIP; 0: no more.
+      const int how = cmd.integer.value_or(1);
+      sim_stat_each_cycle_ = how == 2;
+      if (how == 1 || how == 2) replies.push_back(pioneer::encode_sim_stat(robot_.sim_stat()));
+      break;
+    }
+    case Command::gripper_request:
+      // A General-IO gripper: ARIA learns the type from this one packet and
+      // then reads the switches from every SIP.
+      if (cmd.integer.value_or(0) > 0)
+        replies.push_back(pioneer::encode_gripper_packet(pioneer::kGripperTypeGeneralIo, robot_.gripper_switches(), 10));
+      break;
     case Command::batteryinfo:
-      // Not answered: the doc gives no layout for the replies, and clients
-      // tolerate silence (ARIA waits 1 s for CONFIG).
-      log_.log("config", fmt::format("{} not answered by tino-sim", pioneer::command_name(cmd.id)));
+      break;  // a Pioneer without smart batteries does not answer either
+    case Command::sim_exit:
+      log_.log("sim_exit", "SIM_EXIT ignored: tino-sim ends on SIGINT or SIGTERM (or --duration)");
       break;
     default: robot_.command(cmd); break;
   }
@@ -87,7 +117,9 @@ void ProtocolSession::read() {
   stream_->async_read_some(boost::asio::buffer(buffer_), [self = shared_from_this()](const boost::system::error_code& ec, std::size_t n) {
     if (self->closed_) return;
     if (ec) {
-      if (ec != boost::asio::error::eof && ec != boost::asio::error::operation_aborted)
+      // ARIA's clients end with a reset rather than a FIN: an ordinary goodbye too.
+      if (ec != boost::asio::error::eof && ec != boost::asio::error::operation_aborted &&
+          ec != boost::asio::error::connection_reset)
         self->log_.always(fmt::format("{}: read failed: {}", self->peer_, ec.message()));
       else
         self->log_.always(fmt::format("{}: client disconnected", self->peer_));
@@ -113,6 +145,7 @@ void ProtocolSession::cycle(const std::vector<std::uint8_t>* sip_bytes, bool mut
   if (muted || !sip_bytes || !protocol_.open()) return;
   // A client that cannot keep up must not make us buffer without bound.
   if (writer_->pending() > 50) return;
+  if (protocol_.sim_stat_each_cycle()) writer_->send(pioneer::frame(pioneer::encode_sim_stat(robot_.sim_stat())));
   writer_->send(*sip_bytes);
 }
 

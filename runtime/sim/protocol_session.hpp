@@ -34,6 +34,8 @@ class ServerProtocol {
   bool open() const { return phase_ == ServerPhase::open; }
   const Counters& counters() const { return counters_; }
   const pioneer::FaultCounters& framing() const { return decoder_.counters(); }
+  // SIM_STAT 2: a SIMSTAT packet before each SIP, until SIM_STAT 0.
+  bool sim_stat_each_cycle() const { return sim_stat_each_cycle_; }
   std::function<void(const pioneer::DecodedCommand&)> on_command;  // after the robot saw it
 
  private:
@@ -43,6 +45,7 @@ class ServerProtocol {
   pioneer::PacketDecoder decoder_;
   ServerPhase phase_ = ServerPhase::sync0;
   Counters counters_;
+  bool sim_stat_each_cycle_ = false;
 };
 
 class ProtocolSession : public std::enable_shared_from_this<ProtocolSession> {

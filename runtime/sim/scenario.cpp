@@ -34,6 +34,41 @@ std::optional<DoorChange> parse_door_change(std::string_view text, std::string& 
   return DoorChange{*time, *setting};
 }
 
+std::optional<LightSetting> parse_light_setting(std::string_view text, std::string& error) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0) {
+    error = fmt::format("`{}`: expected <room>=on or <room>=off", text);
+    return std::nullopt;
+  }
+  const auto state = text.substr(eq + 1);
+  if (state != "on" && state != "off") {
+    error = fmt::format("`{}`: a light is `on` or `off`, not `{}`", text, state);
+    return std::nullopt;
+  }
+  return LightSetting{std::string(text.substr(0, eq)), state == "on"};
+}
+
+std::optional<LightChange> parse_light_change(std::string_view text, std::string& error) {
+  const auto colon = text.find(':');
+  const auto time = colon == std::string_view::npos ? std::nullopt : map::parse_number(text.substr(0, colon));
+  if (!time || *time < 0) {
+    error = fmt::format("`{}`: expected <seconds>:<room>=on|off", text);
+    return std::nullopt;
+  }
+  auto setting = parse_light_setting(text.substr(colon + 1), error);
+  if (!setting) return std::nullopt;
+  return LightChange{*time, *setting};
+}
+
+std::optional<PackagePlacement> parse_package_placement(std::string_view text, std::string& error) {
+  const auto eq = text.find('=');
+  if (eq == std::string_view::npos || eq == 0 || eq + 1 == text.size()) {
+    error = fmt::format("`{}`: expected <package>=<room>", text);
+    return std::nullopt;
+  }
+  return PackagePlacement{std::string(text.substr(0, eq)), std::string(text.substr(eq + 1))};
+}
+
 std::optional<Obstacle> parse_obstacle(std::string_view text, std::string& error) {
   const auto words = map::split_words(text, ",");
   std::vector<double> v;
@@ -57,6 +92,11 @@ void apply_initial(const Scenario& scenario, World& world) {
     if (!world.map().find_door(c.setting.door))
       throw std::invalid_argument(fmt::format("the map has no door `{}`", c.setting.door));
   for (const auto& o : scenario.obstacles) world.add_obstacle(o);
+  for (const auto& l : scenario.lights) world.set_light_on(l.room, l.on);
+  for (const auto& c : scenario.light_changes)
+    if (!world.map().find_room(c.setting.room))
+      throw std::invalid_argument(fmt::format("the map has no room `{}` to light", c.setting.room));
+  for (const auto& p : scenario.packages) world.put_package_in_room(p.package, p.room);
 }
 
 }  // namespace tino::sim

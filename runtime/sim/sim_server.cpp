@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <cstring>
+#include <deque>
 #include <filesystem>
 #include <future>
 #include <stdexcept>
@@ -72,21 +73,49 @@ struct SimServer::Impl {
       boost::system::error_code ignored;
       socket.set_option(tcp::no_delay(true), ignored);
       const auto peer = socket.remote_endpoint(ignored);
-      if (tcp_session) {
-        log.always(fmt::format("{} replaced by a new client", tcp_session->peer()));
-        std::lock_guard lock(mutex);
-        faults_of_closed_sessions += faults(tcp_session);
-        tcp_session->close();
+      const std::string name = fmt::format("tcp {}:{}", peer.address().to_string(), peer.port());
+      if (!tcp_session) {
+        serve(std::move(socket), name);
+      } else if (waiting.size() < kMaxWaiting) {
+        // One client drives a robot, as on a real one; the next waits its turn.
+        log.always(fmt::format("{} waits: the robot is busy with {}", name, tcp_session->peer()));
+        waiting.push_back({std::move(socket), name});
+      } else {
+        log.always(fmt::format("{} refused: the robot is busy with {} and {} more wait", name, tcp_session->peer(),
+                               waiting.size()));
+        socket.close(ignored);
       }
-      tcp_session = std::make_shared<ProtocolSession>(
-          std::make_shared<pioneer::AsioByteStream<tcp::socket>>(std::move(socket)), simulation, log,
-          fmt::format("tcp {}:{}", peer.address().to_string(), peer.port()));
-      observe(tcp_session);
-      tcp_session->start();
-      log.always(fmt::format("client connected: {}", tcp_session->peer()));
       accept();
     });
   }
+
+  void serve(tcp::socket socket, std::string name) {
+    tcp_session = std::make_shared<ProtocolSession>(
+        std::make_shared<pioneer::AsioByteStream<tcp::socket>>(std::move(socket)), simulation, log, std::move(name));
+    observe(tcp_session);
+    tcp_session->start();
+    log.always(fmt::format("client connected: {}", tcp_session->peer()));
+  }
+
+  // The driving client left: the next waiting one gets the robot.
+  void retire_tcp_session() {
+    {
+      std::lock_guard lock(mutex);
+      faults_of_closed_sessions += faults(tcp_session);
+    }
+    tcp_session.reset();
+    if (waiting.empty()) return;
+    auto next = std::move(waiting.front());
+    waiting.pop_front();
+    serve(std::move(next.socket), std::move(next.name));
+  }
+
+  struct Waiting {
+    tcp::socket socket;
+    std::string name;
+  };
+  static constexpr std::size_t kMaxWaiting = 4;
+  std::deque<Waiting> waiting;
 
   void open_pty() {
     const int master = posix_openpt(O_RDWR | O_NOCTTY);
@@ -141,11 +170,7 @@ struct SimServer::Impl {
     if (any_open) sip = pioneer::frame(pioneer::encode_sip(simulation.sip()));
     for (auto* s : {&tcp_session, &pty_session})
       if (*s) (*s)->cycle(sip ? &*sip : nullptr, *muted, options.watchdog);
-    if (tcp_session && tcp_session->closed()) {
-      std::lock_guard lock(mutex);
-      faults_of_closed_sessions += faults(tcp_session);
-      tcp_session.reset();
-    }
+    if (tcp_session && tcp_session->closed()) retire_tcp_session();
     std::lock_guard lock(mutex);
     snapshot.time_s = simulation.time_s();
     ++snapshot.cycles;
@@ -153,6 +178,12 @@ struct SimServer::Impl {
     snapshot.odometry = simulation.odometry();
     snapshot.sonar_mm = simulation.last_sonar();
     snapshot.client_open = any_open;
+    snapshot.clients_waiting = waiting.size();
+    snapshot.lights.clear();
+    for (const auto& [room, on] : simulation.world().lights()) snapshot.lights[room] = on;
+    snapshot.packages.clear();
+    for (const auto& [name, where] : simulation.world().packages())
+      snapshot.packages[name] = simulation.world().package_place(name);
   }
 };
 
@@ -197,6 +228,7 @@ void SimServer::stop() {
     if (i.acceptor) i.acceptor->close();
     if (i.tcp_session) i.tcp_session->close();
     if (i.pty_session) i.pty_session->close();
+    i.waiting.clear();
     i.io.stop();
   });
   i.thread.join();

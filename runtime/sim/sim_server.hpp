@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -36,6 +37,9 @@ struct SimSnapshot {
   Pose2 odometry;
   std::vector<double> sonar_mm;
   bool client_open = false;
+  std::size_t clients_waiting = 0;                 // TCP clients queued behind the driving one
+  std::map<std::string, bool> lights;              // room -> on
+  std::map<std::string, std::string> packages;     // package -> its room or corridor, or "held"
 };
 
 class SimServer {

@@ -30,6 +30,8 @@ Simulation::Simulation(World world, pioneer::RobotParams params, Scenario scenar
   apply_initial(scenario_, world_);
   std::stable_sort(scenario_.door_changes.begin(), scenario_.door_changes.end(),
                    [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
+  std::stable_sort(scenario_.light_changes.begin(), scenario_.light_changes.end(),
+                   [](const auto& a, const auto& b) { return a.at_s < b.at_s; });
   // A robot powered on here counts its odometry from here.
   odometry_origin_ = drive_.state().pose;
   recorder_.record({0, drive_.state().pose, odometry(), 0, 0, false});
@@ -83,6 +85,7 @@ void Simulation::command(const pioneer::DecodedCommand& cmd) {
       drive_.set_motors_enabled(true);
       break;
     case Command::sonar: sonar_on_ = arg != 0; break;
+    case Command::gripper: gripper_.command(arg); break;
     case Command::sim_reset: {
       drive_.set_pose(start_pose(world_, options_));
       drive_.stop();
@@ -94,12 +97,54 @@ void Simulation::command(const pioneer::DecodedCommand& cmd) {
   }
 }
 
-void Simulation::apply_door_changes() {
-  while (next_change_ < scenario_.door_changes.size() && scenario_.door_changes[next_change_].at_s <= time_s() + 1e-9) {
-    const auto& change = scenario_.door_changes[next_change_++];
+void Simulation::apply_scheduled_changes() {
+  const auto& doors = scenario_.door_changes;
+  while (next_door_change_ < doors.size() && doors[next_door_change_].at_s <= time_s() + 1e-9) {
+    const auto& change = doors[next_door_change_++];
     world_.set_door_open(change.setting.door, change.setting.open);
     recorder_.note_door_change(time_s(), change.setting);
   }
+  const auto& lights = scenario_.light_changes;
+  while (next_light_change_ < lights.size() && lights[next_light_change_].at_s <= time_s() + 1e-9) {
+    const auto& change = lights[next_light_change_++];
+    world_.set_light_on(change.setting.room, change.setting.on);
+  }
+}
+
+pioneer::RobotConfig Simulation::config() const {
+  pioneer::RobotConfig c;
+  c.subclass = params_.subclass;
+  c.serial = "SIM";  // how ARIA tells a simulator (ArRobotConnector::getRemoteIsSim)
+  c.name = options_.robot_name;
+  c.rot_vel_top = static_cast<int>(params_.max_rot_vel_deg_s);
+  c.trans_vel_top = static_cast<int>(params_.max_vel_mm_s);
+  const auto& limits = drive_.limits();
+  c.rot_accel_top = c.rot_accel = static_cast<int>(std::lround(limits.rot_accel_rad_s2 / kDegToRad));
+  c.rot_decel = static_cast<int>(std::lround(limits.rot_decel_rad_s2 / kDegToRad));
+  c.trans_accel_top = c.trans_accel = static_cast<int>(std::lround(limits.accel_mm_s2));
+  c.trans_decel = static_cast<int>(std::lround(limits.decel_mm_s2));
+  c.rot_vel_max = static_cast<int>(std::lround(limits.max_rot_vel_rad_s / kDegToRad));
+  c.trans_vel_max = static_cast<int>(std::lround(limits.max_vel_mm_s));
+  c.has_gripper = true;
+  c.rear_sonar = params_.sonars.size() > 8;
+  return c;
+}
+
+pioneer::SimStat Simulation::sim_stat() const {
+  const auto& pose = drive_.state().pose;
+  pioneer::SimStat s;
+  s.true_x_mm = static_cast<std::int32_t>(std::lround(pose.x_mm));
+  s.true_y_mm = static_cast<std::int32_t>(std::lround(pose.y_mm));
+  s.true_th_deg = static_cast<std::int32_t>(std::lround(normalize_angle(pose.th_rad) / kDegToRad));
+  return s;
+}
+
+std::uint8_t Simulation::gripper_switches() const {
+  return pioneer::encode_gripper_switches(gripper_.switches(world_, drive_.state().pose));
+}
+
+void Simulation::set_true_pose(const pioneer::TruePose& pose) {
+  drive_.set_pose({static_cast<double>(pose.x_mm), static_cast<double>(pose.y_mm), pose.th_deg * kDegToRad});
 }
 
 void Simulation::integrate_odometry(const Pose2& before, const Pose2& after) {
@@ -119,9 +164,10 @@ void Simulation::advance_cycle() {
   const int steps = static_cast<int>(std::lround(kCycleS / kStepS));
   bool stalled = false;
   for (int i = 0; i < steps; ++i) {
-    apply_door_changes();
+    apply_scheduled_changes();
     const Pose2 before = drive_.state().pose;
     drive_.step(kStepS, world_);
+    gripper_.step(kStepS, world_, drive_.state().pose);
     integrate_odometry(before, drive_.state().pose);
     stalled = stalled || drive_.blocked();
     ++steps_;
@@ -157,10 +203,16 @@ pioneer::RawSip Simulation::sip() {
       sip.sonars.push_back({static_cast<std::uint8_t>(i),
                             static_cast<std::uint16_t>(std::min(65535L, std::lround(last_sonar_[i] / params_.range_conv_mm)))});
   }
+  // The tail's first five bytes for every subclass: the gripper's switches
+  // (in both bytes ARIA might read them from, see pioneer/gripper.hpp) and
+  // the photocell on the analog input. The rest as MobileSim's successor
+  // sends it for a P3-DX (the doc's capture); a Pioneer 1 stops there.
+  auto& t = sip.tail;
+  const std::uint8_t switches = gripper_switches();
+  t.grip = switches; t.analog_port = switches;
+  t.analog = photocell_reading(world_, s.pose);
+  t.digin = 0xFF; t.digout = 0xFF;
   if (p3) {
-    // The tail as MobileSim's successor sends it (see the doc's capture).
-    auto& t = sip.tail;
-    t.grip = 0; t.analog_port = 0; t.analog = 0; t.digin = 0xFF; t.digout = 0xFF;
     t.battery_x10 = 130; t.charge_state = 0;
     t.rot_vel_x10 = clamp16(s.rot_vel_rad_s / kDegToRad * 10);
     t.fault_flags = 0; t.lat_vel = 0; t.temperature = -127; t.state_of_charge = 0;

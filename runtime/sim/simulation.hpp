@@ -11,8 +11,11 @@
 
 #include "pioneer/command.hpp"
 #include "pioneer/robot_params.hpp"
+#include "pioneer/simulator_packets.hpp"
 #include "pioneer/sip.hpp"
 #include "sim/diff_drive.hpp"
+#include "sim/gripper_model.hpp"
+#include "sim/photocell.hpp"
 #include "sim/recorder.hpp"
 #include "sim/scenario.hpp"
 #include "sim/sonar_model.hpp"
@@ -29,6 +32,12 @@ class RobotBackend {
   virtual pioneer::RawSip sip() = 0;
   // No client any more, or the client fell silent (watchdog): stop moving.
   virtual void halt() = 0;
+  // What the server answers CONFIG, SIM_STAT and GRIPPERPACREQUEST with.
+  virtual pioneer::RobotConfig config() const = 0;
+  virtual pioneer::SimStat sim_stat() const = 0;
+  virtual std::uint8_t gripper_switches() const = 0;
+  // SIM_SET_POSE: move the robot in the world; its odometry does not notice.
+  virtual void set_true_pose(const pioneer::TruePose& pose) = 0;
 };
 
 struct SimulationOptions {
@@ -55,6 +64,10 @@ class Simulation final : public RobotBackend {
   void command(const pioneer::DecodedCommand& command) override;
   pioneer::RawSip sip() override;
   void halt() override { drive_.stop(); }
+  pioneer::RobotConfig config() const override;
+  pioneer::SimStat sim_stat() const override;
+  std::uint8_t gripper_switches() const override;
+  void set_true_pose(const pioneer::TruePose& pose) override;
 
   // Advances simulated time by one SIP cycle.
   void advance_cycle();
@@ -62,6 +75,7 @@ class Simulation final : public RobotBackend {
   const DriveState& truth() const { return drive_.state(); }
   Pose2 odometry() const;
   const World& world() const { return world_; }
+  const GripperModel& gripper() const { return gripper_; }
   const pioneer::RobotParams& params() const { return params_; }
   const Recorder& recorder() const { return recorder_; }
   bool sonar_on() const { return sonar_on_; }
@@ -69,7 +83,7 @@ class Simulation final : public RobotBackend {
   const std::vector<double>& last_sonar() const { return last_sonar_; }
 
  private:
-  void apply_door_changes();
+  void apply_scheduled_changes();
   void integrate_odometry(const Pose2& before, const Pose2& after);
   pioneer::RobotParams params_;
   World world_;
@@ -77,11 +91,12 @@ class Simulation final : public RobotBackend {
   SimulationOptions options_;
   DiffDrive drive_;
   SonarModel sonar_;
+  GripperModel gripper_;
   Recorder recorder_;
   Pose2 odometry_origin_;  // where the odometry was last zeroed, in the map
   Pose2 odometry_;         // integrated from the wheels' motion, with the errors
   std::uint64_t steps_ = 0;
-  std::size_t next_change_ = 0;
+  std::size_t next_door_change_ = 0, next_light_change_ = 0;
   bool sonar_on_ = true;
   std::vector<double> last_sonar_;
 };

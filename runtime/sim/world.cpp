@@ -20,7 +20,67 @@ double distance_to_segment(Point p, const Segment& s) {
 
 World::World(map::Map map) : map_(std::move(map)) {
   for (const auto& d : map_.doors) door_open_[d.name] = true;
+  for (const auto& l : map_.lights) {
+    light_on_[l.room] = l.on;
+    lamps_[l.room] = l.where;
+  }
+  for (const auto& p : map_.packages) packages_[p.name] = p.where;
   rebuild();
+}
+
+void World::set_light_on(std::string_view room, bool on) {
+  const auto* r = map_.find_room(room);
+  if (!r) throw std::invalid_argument(fmt::format("the map has no room `{}` to light", room));
+  light_on_[std::string(room)] = on;
+  lamps_.try_emplace(std::string(room), Point{(r->min.x + r->max.x) / 2, (r->min.y + r->max.y) / 2});
+}
+
+bool World::light_on(std::string_view room) const {
+  const auto it = light_on_.find(room);
+  return it != light_on_.end() && it->second;
+}
+
+std::optional<Point> World::lit_lamp_seen_from(Point p) const {
+  // The walls keep a lamp's light in its room; an open door lets little out.
+  for (const auto& [room, where] : lamps_) {
+    if (!light_on(room)) continue;
+    if (map_.find_room(room)->contains(p)) return where;
+  }
+  return std::nullopt;
+}
+
+void World::put_package_in_room(std::string_view package, std::string_view room) {
+  const auto* r = map_.find_room(room);
+  if (!r) throw std::invalid_argument(fmt::format("the map has no room `{}` for package `{}`", room, package));
+  packages_[std::string(package)] = Point{(r->min.x + r->max.x) / 2, (r->min.y + r->max.y) / 2};
+}
+
+void World::take_package(std::string_view package) {
+  const auto it = packages_.find(package);
+  if (it == packages_.end()) throw std::invalid_argument(fmt::format("no package `{}`", package));
+  it->second.reset();
+}
+
+void World::drop_package(std::string_view package, Point where) {
+  const auto it = packages_.find(package);
+  if (it == packages_.end()) throw std::invalid_argument(fmt::format("no package `{}`", package));
+  it->second = where;
+}
+
+std::optional<std::string> World::package_within_reach(Point p) const {
+  // As the thesis simulated PickUp: a package is within reach anywhere in its
+  // room (the robot does not search for it).
+  const std::string here = map_.place_at(p);
+  if (here.empty() || !map_.find_room(here)) return std::nullopt;
+  for (const auto& [name, where] : packages_)
+    if (where && map_.place_at(*where) == here) return name;
+  return std::nullopt;
+}
+
+std::string World::package_place(std::string_view package) const {
+  const auto it = packages_.find(package);
+  if (it == packages_.end()) throw std::invalid_argument(fmt::format("no package `{}`", package));
+  return it->second ? map_.place_at(*it->second) : "held";
 }
 
 void World::set_door_open(std::string_view door, bool open) {

@@ -1,7 +1,8 @@
 #pragma once
 // The simulated environment: the map's walls, the doors' current states (a
-// closed door is a wall across its gap) and the obstacles placed for this run.
-// Geometry queries here are all a sensor needs: sonar today, a camera later.
+// closed door is a wall across its gap), the obstacles placed for this run,
+// the rooms' lights and where each package lies. Geometry queries here are
+// all a sensor needs: sonar and photocell today, a camera later.
 
 #include <map>
 #include <optional>
@@ -37,6 +38,26 @@ class World {
   void add_obstacle(Obstacle obstacle);
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
 
+  // A room's light. A room the map gives no TinoLight gets a lamp at its
+  // centre when first switched. Throws std::invalid_argument for a room the
+  // map does not have.
+  void set_light_on(std::string_view room, bool on);
+  bool light_on(std::string_view room) const;
+  // The lit room whose lamp a point sees: the room containing it, if its light is on.
+  std::optional<Point> lit_lamp_seen_from(Point p) const;
+  const std::map<std::string, bool, std::less<>>& lights() const { return light_on_; }
+
+  // Packages: where each lies (map frame), or held by the robot (nullopt).
+  // Throws std::invalid_argument for an unknown package or room.
+  void put_package_in_room(std::string_view package, std::string_view room);
+  void take_package(std::string_view package);
+  void drop_package(std::string_view package, Point where);
+  // The first package lying in the same room as `p`, if any.
+  std::optional<std::string> package_within_reach(Point p) const;
+  // "held", or the room or corridor the package lies in ("" outside every place).
+  std::string package_place(std::string_view package) const;
+  const std::map<std::string, std::optional<Point>, std::less<>>& packages() const { return packages_; }
+
   // Every segment that blocks motion and reflects sonar right now.
   const std::vector<Segment>& walls() const { return walls_; }
   std::optional<RayHit> cast_ray(Point origin, double heading_rad, double max_range_mm) const;
@@ -47,6 +68,9 @@ class World {
   void rebuild();
   map::Map map_;
   std::map<std::string, bool, std::less<>> door_open_;
+  std::map<std::string, bool, std::less<>> light_on_;       // by room
+  std::map<std::string, Point, std::less<>> lamps_;         // by room
+  std::map<std::string, std::optional<Point>, std::less<>> packages_;
   std::vector<Obstacle> obstacles_;
   std::vector<Segment> walls_;
 };

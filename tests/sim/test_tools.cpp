@@ -9,6 +9,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "support/run_command.hpp"
 
@@ -33,6 +35,19 @@ TEST_CASE("tino-sim and tino-drive reject bad input with a diagnostic and a non-
   CHECK(r.output.find("unknown subclass `p3at-sh`") != std::string::npos);
   r = run_command(kSim + " --door-change Door2=closed");
   CHECK(r.code == 2);
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"-r p3at-sh", "-r `p3at-sh`: unknown subclass `p3at-sh`"},
+           {"-r pion1m:a -r pion1m:a", "two robots named `a`"},
+           {"--light Room10=dim", "a light is `on` or `off`, not `dim`"},
+           {"--light Room99=on", "the map has no room `Room99` to light"},
+           {"--light-change Room10=on", "expected <seconds>:<room>=on|off"},
+           {"--package Package1=Corridor1", "the map has no room `Corridor1` for package `Package1`"},
+           {"--package Package1", "expected <package>=<room>"}}) {
+    CAPTURE(args);
+    r = run_command(kSim + " --port 0 --duration 1 " + args);
+    CHECK(r.code == 2);
+    CHECK(r.output.find(says) != std::string::npos);
+  }
   r = run_command(kDrive + " -s 'vel 100; jump 3'");
   CHECK(r.code == 2);
   CHECK(r.output.find("script statement 2: unknown command `jump`") != std::string::npos);
@@ -84,4 +99,33 @@ TEST_CASE("end to end: tino-drive runs a script on tino-sim, which leaves a trac
   CHECK(svg_text.find("Door4 (closed)") != std::string::npos);
   CHECK(svg_text.find("<polyline") != std::string::npos);
   std::filesystem::remove_all(dir);
+}
+
+TEST_CASE("tino-sim serves several robots, one port each, as MobileSim does with -r repeated") {
+  FILE* sim = ::popen((kSim + " --port 0 --speed 20 --duration 100 -r pion1m -r p3dx-sh:second --light Room12=on").c_str(), "r");
+  REQUIRE(sim);
+  char line[256];
+  std::vector<int> ports;
+  std::vector<std::string> names;
+  while (ports.size() < 2 && std::fgets(line, sizeof line, sim)) {
+    const std::string l = line;
+    const auto at = l.find("listening on tcp:127.0.0.1:");
+    if (at == std::string::npos) continue;
+    names.push_back(l.substr(10, l.find(' ', 10) - 10));
+    ports.push_back(std::stoi(l.substr(at + 27)));
+  }
+  REQUIRE(ports.size() == 2);
+  CHECK(ports[0] != ports[1]);
+  CHECK(names == std::vector<std::string>{"tino-sim-1", "second"});
+  const auto first = run_command(kDrive + " -q -r tcp:127.0.0.1:" + std::to_string(ports[0]) + " -s 'vel 200; wait 1; stop'");
+  const auto second = run_command(kDrive + " -q -r tcp:127.0.0.1:" + std::to_string(ports[1]) + " -s 'rvel 30; wait 1; stop'");
+  CHECK(first.code == 0);
+  CHECK(first.output.find("robot: tino-sim-1 (Pioneer pion1m), 7 sonars") != std::string::npos);
+  CHECK(second.code == 0);
+  CHECK(second.output.find("robot: second (Pioneer p3dx-sh), 16 sonars") != std::string::npos);
+  std::string rest;
+  while (std::fgets(line, sizeof line, sim)) rest += line;
+  CHECK(WEXITSTATUS(::pclose(sim)) == 0);
+  CHECK(rest.find("tino-sim-1 package Package1 in Room10") != std::string::npos);
+  CHECK(rest.find("second stopped after") != std::string::npos);
 }

@@ -123,9 +123,11 @@ TEST_CASE("collisions: no passing through walls, stall flags in the SIP") {
   Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, starting_at(Pose2{14000, 4500, 0}));
   s.command(cmd(pioneer::Command::vel, 400));
   run(s, 6);
-  // Stopped by the east wall of Room12 at one body radius.
-  CHECK(s.truth().pose.x_mm <= 15000 - 260 + 1);
-  CHECK(s.truth().pose.x_mm > 15000 - 260 - 20);
+  // Stopped by the east wall of Room12 at one body radius (ARIA's RobotRadius, 250 mm).
+  const double radius = s.params().radius_mm;
+  CHECK(radius == 250);
+  CHECK(s.truth().pose.x_mm <= 15000 - radius + 1);
+  CHECK(s.truth().pose.x_mm > 15000 - radius - 20);
   auto sip = s.sip();
   CHECK(pioneer::left_stall(sip.stall_bumpers));
   CHECK(pioneer::right_stall(sip.stall_bumpers));
@@ -148,7 +150,7 @@ TEST_CASE("doors: closed is a wall across the gap, and doors change at a given t
   CHECK_FALSE(s.world().door_open("Door4"));
   s.command(cmd(pioneer::Command::vel, 300));
   run(s, 2.5);
-  CHECK(s.truth().pose.y_mm < 7000 - 230 + 1);  // blocked by the closed door
+  CHECK(s.truth().pose.y_mm < 7000 - s.params().radius_mm + 1);  // blocked by the closed door
   CHECK(s.truth().left_stall);
   run(s, 3.5);                                  // the door opens at 3 s
   CHECK(s.world().door_open("Door4"));
@@ -200,7 +202,8 @@ TEST_CASE("SIP encoding uses the announced subclass's units") {
   CHECK(a.left_vel == std::lround(p1.truth().left_mm_s / 2.5332));
   CHECK(a.id == pioneer::kSipMoving);
   CHECK(b.tail.battery_x10);      // the p3dx-sh tail, as MobileSim's successor sends it
-  CHECK_FALSE(a.tail.grip);       // a Pioneer 1 sends none
+  CHECK(a.tail.digout);           // a Pioneer 1 sends its first five bytes: gripper, analog, digital I/O
+  CHECK_FALSE(a.tail.battery_x10);
   CHECK(b.sonars.size() == 16);
   p1.command(cmd(pioneer::Command::sonar, 0));
   CHECK(p1.sip().sonars.empty());
