@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include "behaviors/detect_light.hpp"
+
 namespace tino::behaviors {
 
 namespace {
@@ -16,18 +18,19 @@ void expect_artifacts(const activity::Behavior& behavior, std::size_t count, std
 
 }  // namespace
 
-Catalogue::Catalogue(const Lps& lps, FuzzyBlender& blender, BehaviorTuning tuning)
-    : lps_(lps), blender_(blender), tuning_(tuning) {}
+Catalogue::Catalogue(const Lps& lps, FuzzyBlender& blender, GripperChannel& gripper, BehaviorTuning tuning)
+    : lps_(lps), blender_(blender), gripper_(gripper), tuning_(tuning) {}
 
 std::vector<std::string> Catalogue::names() {
-  return {"AvoidObstacles", "EnterDoor", "ExitDoor", "FollowCorridor", "GoTo", "SenseDoor", "SenseOpenDoor"};
+  return {"AvoidObstacles", "DetectLight", "EnterDoor", "ExitDoor", "FollowCorridor", "GoTo",
+          "PickUp", "PutDown", "SenseDoor", "SenseOpenDoor"};
 }
 
 std::unique_ptr<executor::RunningBehavior> Catalogue::make(const activity::BehaviorRequest& request) {
   const auto& behavior = request.behavior;
   const auto& name = behavior.name;
   const auto& map = lps_.map();
-  const bool sensing = name == "SenseDoor" || name == "SenseOpenDoor";
+  const bool sensing = name == "SenseDoor" || name == "SenseOpenDoor" || name == "DetectLight";
   if (request.proposition && !sensing)
     throw std::invalid_argument(fmt::format("{} senses nothing (asked for `{}`)", describe(behavior), *request.proposition));
 
@@ -48,6 +51,17 @@ std::unique_ptr<executor::RunningBehavior> Catalogue::make(const activity::Behav
     expect_artifacts(behavior, 1, "a door");
     const auto passage = door_passage(map, door_named(map, behavior.artifacts[0]), tuning_.door_depth_mm);
     return std::make_unique<PassDoor>(lps_, blender_, tuning_, passage, name == "EnterDoor");
+  }
+  if (name == "DetectLight") {
+    expect_artifacts(behavior, 1, "a room");
+    const auto* room = map.find_room(behavior.artifacts[0]);
+    if (!room) throw std::invalid_argument(fmt::format("{}: the map has no room named `{}`", describe(behavior), behavior.artifacts[0]));
+    return std::make_unique<DetectLight>(lps_, blender_, *room);
+  }
+  if (name == "PickUp" || name == "PutDown") {
+    expect_artifacts(behavior, 0, "nothing");
+    if (name == "PickUp") return std::make_unique<PickUp>(lps_, gripper_);
+    return std::make_unique<PutDown>(lps_, gripper_);
   }
   if (sensing) {
     expect_artifacts(behavior, 1, "a door");

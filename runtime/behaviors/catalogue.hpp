@@ -5,18 +5,20 @@
 //
 //   FollowCorridor(corridor, door | corridor)   EnterDoor(door)   ExitDoor(door)
 //   SenseDoor(door) (also SenseOpenDoor)        GoTo(place)       AvoidObstacles()
+//   DetectLight(room)                           PickUp()          PutDown()
 
 #include <string>
 #include <vector>
 
 #include "behaviors/behaviors.hpp"
+#include "behaviors/gripper.hpp"
 #include "executor/behavior_catalogue.hpp"
 
 namespace tino::behaviors {
 
 class Catalogue final : public executor::BehaviorCatalogue {
  public:
-  Catalogue(const Lps& lps, FuzzyBlender& blender, BehaviorTuning tuning = {});
+  Catalogue(const Lps& lps, FuzzyBlender& blender, GripperChannel& gripper, BehaviorTuning tuning = {});
 
   // Throws std::invalid_argument: unknown name, wrong number of artifacts, an
   // artifact the map does not have, sensing asked of a behavior that does not sense.
@@ -27,6 +29,7 @@ class Catalogue final : public executor::BehaviorCatalogue {
  private:
   const Lps& lps_;
   FuzzyBlender& blender_;
+  GripperChannel& gripper_;
   BehaviorTuning tuning_;
 };
 

@@ -35,6 +35,8 @@ void Lps::update(const pioneer::RobotState& state) {
   cycle_ = state.sip_count;
   vel_mm_s_ = state.vel_mm_s;
   stalled_cycles_ = (state.left_stall || state.right_stall) ? stalled_cycles_ + 1 : 0;
+  light_level_ = state.light_level;
+  gripper_ = state.gripper;
 
   sonars_.clear();
   sonars_.reserve(state.sonars.size());

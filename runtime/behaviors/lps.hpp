@@ -5,6 +5,7 @@
 // with the odometry the robot reports (no registration against the map yet).
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "map/map.hpp"
@@ -63,6 +64,9 @@ class Lps {
   // Cycles in a row with a wheel stalled (0 when moving freely).
   int stalled_cycles() const { return stalled_cycles_; }
   double vel_mm_s() const { return vel_mm_s_; }
+  // The photocell (0 dark to 1) and the gripper, when the robot reports them.
+  std::optional<double> light_level() const { return light_level_; }
+  const std::optional<pioneer::GripperSwitches>& gripper() const { return gripper_; }
 
   Local to_robot(map::Point p) const;
   map::Point to_map(Local p) const;
@@ -88,6 +92,8 @@ class Lps {
   std::vector<SonarEcho> sonars_;
   int stalled_cycles_ = 0;
   double vel_mm_s_ = 0;
+  std::optional<double> light_level_;
+  std::optional<pioneer::GripperSwitches> gripper_;
 };
 
 }  // namespace tino::behaviors

@@ -30,6 +30,8 @@ class Controller {
   // One cycle: the LPS takes the new state, the behaviors step and post their
   // wishes, the blender turns them into the velocities to send.
   behaviors::MotionCommand cycle(const pioneer::RobotState& state);
+  // The GRIPPER commands the last cycle's behaviors asked for, to send after its velocities.
+  std::vector<pioneer::GripperCommand> take_gripper_commands() { return gripper_.take(); }
   bool running() const { return executor_.running(); }
   void stop_all() noexcept { executor_.stop_all(); }
 
@@ -40,6 +42,7 @@ class Controller {
  private:
   behaviors::Lps lps_;
   behaviors::FuzzyBlender blender_;
+  behaviors::GripperChannel gripper_;
   behaviors::Catalogue catalogue_;
   executor::RobotExecutor executor_;
 };

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <thread>
 
+#include "pioneer/command.hpp"
+
 namespace tino::robot {
 
 RunReport run_on_link(pioneer::Link& link, Controller& controller, activity::Activity activity, RunLimits limits,
@@ -48,6 +50,8 @@ RunReport run_on_link(pioneer::Link& link, Controller& controller, activity::Act
     ++report.cycles;
     link.set_velocity(command.vel_mm_s);
     link.set_rot_velocity(command.rot_vel_rad_s);
+    for (const auto gripper : controller.take_gripper_commands())
+      link.send(pioneer::make_command(pioneer::Command::gripper, static_cast<int>(gripper)));
   }
   const activity::Outcome outcome = controller.executor().outcome();
   const std::exception_ptr error = controller.executor().error();

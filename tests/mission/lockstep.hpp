@@ -46,6 +46,8 @@ class LockStep {
     std::uint64_t cycles = 0;
     while (controller.running() && cycles < max_cycles) {
       command(controller.cycle(advance()));
+      for (const auto gripper : controller.take_gripper_commands())
+        simulation_.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(gripper), {}});
       ++cycles;
     }
     command({});

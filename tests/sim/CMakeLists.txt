@@ -1,3 +1,15 @@
-tino_add_test(tino_sim_tests SOURCES test_map.cpp test_world.cpp test_server.cpp test_tools.cpp LIBS tino_sim_core LABELS sim)
+tino_add_test(tino_sim_tests
+  SOURCES test_map.cpp test_world.cpp test_server.cpp test_tools.cpp test_aria_interop.cpp test_lights_packages.cpp
+  LIBS tino_sim_core LABELS sim)
 # test_tools.cpp runs the programs.
 add_dependencies(tino_sim_tests tino-sim tino-drive)
+
+# DetectLight, PickUp and PutDown against the simulator, alone and in the
+# mail and surveillance plans tinoc generated (generated/ is compiled, not edited).
+tino_add_test(tino_sim_behavior_tests
+  SOURCES test_behaviors_lockstep.cpp
+    ${PROJECT_SOURCE_DIR}/generated/mail/mail_activities.cpp
+    ${PROJECT_SOURCE_DIR}/generated/surveillance/surveillance_activities.cpp
+  LIBS tino_robot_runtime tino_sim_core LABELS sim behaviors)
+target_include_directories(tino_sim_behavior_tests PRIVATE
+  ${PROJECT_SOURCE_DIR}/generated/mail ${PROJECT_SOURCE_DIR}/generated/surveillance)

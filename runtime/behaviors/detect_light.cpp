@@ -1,0 +1,38 @@
+#include "behaviors/detect_light.hpp"
+
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+namespace tino::behaviors {
+
+using executor::Progress;
+using executor::Tick;
+
+DetectLight::DetectLight(const Lps& lps, FuzzyBlender& blender, const map::Room& room, DetectLightTuning tuning)
+    : lps_(lps), blender_(blender), room_(room), tuning_(tuning) {}
+
+Tick DetectLight::step() {
+  if (++steps_ > tuning_.max_cycles)
+    return {Progress::failed, false, fmt::format("DetectLight({}): no full turn after {} s", room_.name, tuning_.max_cycles / 10)};
+  if (!room_.contains(lps_.pose().point()))
+    return {Progress::failed, false, fmt::format("DetectLight({}): the robot is not in {}", room_.name, room_.name)};
+  const auto level = lps_.light_level();
+  if (!level) return {Progress::failed, false, "DetectLight: the robot reports no analog input (no photocell)"};
+  if (lps_.cycle() != last_cycle_) {
+    // One sample per SIP; the heading turned since the last one counts toward the revolution.
+    last_cycle_ = lps_.cycle();
+    if (started_) turned_rad_ += std::abs(normalise_angle(lps_.pose().th_rad - last_heading_));
+    started_ = true;
+    last_heading_ = lps_.pose().th_rad;
+    brightest_ = std::max(brightest_, *level);
+    if (brightest_ >= tuning_.on_threshold) return {Progress::succeeded, true, {}};
+    if (turned_rad_ >= 2 * std::numbers::pi) return {Progress::succeeded, false, {}};
+  }
+  // Keep a point a quarter turn to the left in front of the robot: a steady turn on the spot.
+  blender_.want_face(lps_.to_map({0, 1000}));
+  return {};
+}
+
+}  // namespace tino::behaviors
