@@ -18,8 +18,8 @@ void expect_artifacts(const activity::Behavior& behavior, std::size_t count, std
 
 }  // namespace
 
-Catalogue::Catalogue(const Lps& lps, FuzzyBlender& blender, GripperChannel& gripper, BehaviorTuning tuning)
-    : lps_(lps), blender_(blender), gripper_(gripper), tuning_(tuning) {}
+Catalogue::Catalogue(const Lps& lps, FuzzyBlender& blender, BehaviorTuning tuning)
+    : lps_(lps), blender_(blender), tuning_(tuning) {}
 
 std::vector<std::string> Catalogue::names() {
   return {"AvoidObstacles", "DetectLight", "EnterDoor", "ExitDoor", "FollowCorridor", "GoTo",

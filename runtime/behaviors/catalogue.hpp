@@ -18,18 +18,20 @@ namespace tino::behaviors {
 
 class Catalogue final : public executor::BehaviorCatalogue {
  public:
-  Catalogue(const Lps& lps, FuzzyBlender& blender, GripperChannel& gripper, BehaviorTuning tuning = {});
+  Catalogue(const Lps& lps, FuzzyBlender& blender, BehaviorTuning tuning = {});
 
   // Throws std::invalid_argument: unknown name, wrong number of artifacts, an
   // artifact the map does not have, sensing asked of a behavior that does not sense.
   std::unique_ptr<executor::RunningBehavior> make(const activity::BehaviorRequest& request) override;
 
   static std::vector<std::string> names();
+  // The GRIPPER commands PickUp and PutDown asked for, for the caller to send.
+  GripperChannel& gripper() { return gripper_; }
 
  private:
   const Lps& lps_;
   FuzzyBlender& blender_;
-  GripperChannel& gripper_;
+  GripperChannel gripper_;
   BehaviorTuning tuning_;
 };
 

@@ -6,7 +6,7 @@ namespace tino::robot {
 
 Controller::Controller(const map::Map& map, pioneer::RobotParams params, behaviors::Pose start,
                        executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
-    : lps_(map, std::move(params), start), catalogue_(lps_, blender_, gripper_, tuning), executor_(catalogue_, std::move(hooks)) {}
+    : lps_(map, std::move(params), start), catalogue_(lps_, blender_, tuning), executor_(catalogue_, std::move(hooks)) {}
 
 behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
   lps_.update(state);

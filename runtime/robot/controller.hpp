@@ -31,7 +31,7 @@ class Controller {
   // wishes, the blender turns them into the velocities to send.
   behaviors::MotionCommand cycle(const pioneer::RobotState& state);
   // The GRIPPER commands the last cycle's behaviors asked for, to send after its velocities.
-  std::vector<pioneer::GripperCommand> take_gripper_commands() { return gripper_.take(); }
+  std::vector<pioneer::GripperCommand> take_gripper_commands() { return catalogue_.gripper().take(); }
   bool running() const { return executor_.running(); }
   void stop_all() noexcept { executor_.stop_all(); }
 
@@ -42,7 +42,6 @@ class Controller {
  private:
   behaviors::Lps lps_;
   behaviors::FuzzyBlender blender_;
-  behaviors::GripperChannel gripper_;
   behaviors::Catalogue catalogue_;
   executor::RobotExecutor executor_;
 };

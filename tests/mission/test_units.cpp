@@ -182,8 +182,8 @@ TEST_CASE("catalogue: the office KB's bindings resolve, anything else is refused
   CHECK(catalogue.make(sensing));
 
   CHECK_THROWS_WITH_AS(catalogue.make(request("Fly", {})),
-                       "no behavior named `Fly` in the runtime's catalogue (known: AvoidObstacles, EnterDoor, ExitDoor, "
-                       "FollowCorridor, GoTo, SenseDoor, SenseOpenDoor)",
+                       "no behavior named `Fly` in the runtime's catalogue (known: AvoidObstacles, DetectLight, EnterDoor, "
+                       "ExitDoor, FollowCorridor, GoTo, PickUp, PutDown, SenseDoor, SenseOpenDoor)",
                        std::invalid_argument);
   CHECK_THROWS_WITH_AS(catalogue.make(request("EnterDoor", {})), "EnterDoor takes a door (1 artifact), not EnterDoor()",
                        std::invalid_argument);

@@ -5,6 +5,8 @@
 // plans as tinoc generated them.
 #include <doctest/doctest.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <numbers>
 
@@ -32,6 +34,7 @@ struct Run {
   std::vector<std::string> ended;
   std::uint64_t cycles = 0;
   double turned_rad = 0;  // the truth's heading change, summed
+  double mean_cycle_us = 0, max_cycle_us = 0;
 };
 
 Run run(sim::Simulation& simulation, activity::Activity activity, std::uint64_t max_cycles = 3000) {
@@ -44,12 +47,29 @@ Run run(sim::Simulation& simulation, activity::Activity activity, std::uint64_t 
   const auto start = simulation.truth().pose;
   robot::Controller controller(office_map(), simulation.params(), {start.x_mm, start.y_mm, start.th_rad}, hooks);
   controller.start(std::move(activity));
-  result.cycles = lockstep.run(controller, max_cycles);
+  // LockStep::run's loop, timing the controller's own work per cycle.
+  double busy_us = 0;
+  while (controller.running() && result.cycles < max_cycles) {
+    const auto& state = lockstep.advance();
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto motion = controller.cycle(state);
+    const double us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count();
+    busy_us += us;
+    result.max_cycle_us = std::max(result.max_cycle_us, us);
+    lockstep.command(motion);
+    for (const auto gripper : controller.take_gripper_commands())
+      simulation.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(gripper), {}});
+    ++result.cycles;
+  }
+  lockstep.command({});
+  result.mean_cycle_us = result.cycles ? busy_us / static_cast<double>(result.cycles) : 0;
   result.outcome = controller.executor().outcome();
   const auto& samples = simulation.recorder().samples();
   for (std::size_t i = 1; i < samples.size(); ++i)
     result.turned_rad += std::abs(std::remainder(samples[i].truth.th_rad - samples[i - 1].truth.th_rad, 2 * std::numbers::pi));
   for (const auto& line : result.ended) MESSAGE(line);
+  MESSAGE(fmt::format("{} cycles, controller {:.0f} us mean / {:.0f} us max per cycle", result.cycles,
+                      result.mean_cycle_us, result.max_cycle_us));
   return result;
 }
 
@@ -143,6 +163,7 @@ TEST_CASE("the mail plan of kb/mail.kb carries Package1 from Room10 to Room12") 
   const auto r = run(simulation, generated::mail::COND_PLAN_FOR_PkgRoom12(), 4000);
   CHECK(r.outcome == Outcome::succeeded);
   CHECK(simulation.world().package_place("Package1") == "Room12");
+  CHECK(r.mean_cycle_us < 1000);  // of the 100 ms cycle; the gripper adds nothing that shows
 }
 
 TEST_CASE("the surveillance plan for LightRoom10Off: back in Corridor1 when dark, failed as predicted when lit") {
@@ -156,4 +177,23 @@ TEST_CASE("the surveillance plan for LightRoom10Off: back in Corridor1 when dark
     const auto& pose = simulation.truth().pose;
     CHECK(office_map().place_at({pose.x_mm, pose.y_mm}) == (lit ? "Room10" : "Corridor1"));
   }
+}
+
+TEST_CASE("the catalogue makes DetectLight of a room and PickUp/PutDown of nothing, and refuses the rest with a reason") {
+  behaviors::Lps lps(office_map(), *pioneer::find_robot_params("pion1m"), {12500, 4500, 0});
+  behaviors::FuzzyBlender blender;
+  behaviors::Catalogue catalogue(lps, blender);
+  const auto request = [](std::string name, std::vector<std::string> artifacts, bool sensing) {
+    activity::BehaviorRequest r;
+    r.behavior = {std::move(name), std::move(artifacts)};
+    if (sensing) r.proposition = "P";
+    return r;
+  };
+  CHECK(catalogue.make(request("DetectLight", {"Room12"}, true)));
+  CHECK(catalogue.make(request("PickUp", {}, false)));
+  CHECK(catalogue.make(request("PutDown", {}, false)));
+  CHECK_THROWS_WITH(catalogue.make(request("DetectLight", {"Door4"}, true)),
+                    "DetectLight(Door4): the map has no room named `Door4`");
+  CHECK_THROWS_WITH(catalogue.make(request("PickUp", {"Room10"}, false)), doctest::Contains("takes nothing"));
+  CHECK_THROWS_WITH(catalogue.make(request("PutDown", {}, true)), doctest::Contains("senses nothing"));
 }
