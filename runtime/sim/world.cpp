@@ -41,7 +41,8 @@ bool World::light_on(std::string_view room) const {
 }
 
 std::optional<Point> World::lit_lamp_seen_from(Point p) const {
-  // The walls keep a lamp's light in its room; an open door lets little out.
+  // The walls keep a lamp's light in its room; what leaks through an open
+  // door is left out (a simplification, in docs/pioneer.md).
   for (const auto& [room, where] : lamps_) {
     if (!light_on(room)) continue;
     if (map_.find_room(room)->contains(p)) return where;

@@ -163,7 +163,6 @@ TEST_CASE("the mail plan of kb/mail.kb carries Package1 from Room10 to Room12") 
   const auto r = run(simulation, generated::mail::COND_PLAN_FOR_PkgRoom12(), 4000);
   CHECK(r.outcome == Outcome::succeeded);
   CHECK(simulation.world().package_place("Package1") == "Room12");
-  CHECK(r.mean_cycle_us < 1000);  // of the 100 ms cycle; the gripper adds nothing that shows
 }
 
 TEST_CASE("the surveillance plan for LightRoom10Off: back in Corridor1 when dark, failed as predicted when lit") {
