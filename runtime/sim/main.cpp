@@ -114,6 +114,7 @@ int main(int argc, char** argv) {
     return fail(fmt::format("{} robots from port {} run past port 65535", specs.size(), server.port));
   if (no_tcp) server.port = -1;
   if (no_tcp && !server.pty) return fail("with --no-tcp, give --pty, or nothing can connect");
+  if (no_tcp && specs.size() > 1) return fail("--no-tcp with several robots: only the first has a pseudo-terminal");
 
   sim::Scenario scenario;
   for (const auto& d : doors) {
