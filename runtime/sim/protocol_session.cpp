@@ -106,6 +106,7 @@ ProtocolSession::ProtocolSession(std::shared_ptr<pioneer::ByteStream> stream, Ro
 void ProtocolSession::start() {
   writer_ = std::make_shared<pioneer::WriteQueue>(stream_, [weak = weak_from_this()](const boost::system::error_code& ec) {
     if (auto self = weak.lock()) {
+      if (self->closed_) return;  // the writes a client that left did not read
       self->log_.always(fmt::format("{}: write failed: {}", self->peer_, ec.message()));
       self->close();
     }
