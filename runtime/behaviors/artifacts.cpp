@@ -37,6 +37,11 @@ const map::Door& door_named(const map::Map& map, std::string_view name) {
   throw std::invalid_argument(fmt::format("the map has no door named `{}`", name));
 }
 
+const map::Room& room_named(const map::Map& map, std::string_view name) {
+  if (const auto* room = map.find_room(name)) return *room;
+  throw std::invalid_argument(fmt::format("the map has no room named `{}`", name));
+}
+
 map::Point door_approach(const map::Map&, const map::Corridor& corridor, const map::Door& door) {
   if (door.joins[0] != corridor.name && door.joins[1] != corridor.name)
     throw std::invalid_argument(fmt::format("{} does not open on {} (it joins {} and {})", door.name, corridor.name,

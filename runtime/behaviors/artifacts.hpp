@@ -24,6 +24,7 @@ map::Point project(map::Point p, const map::Segment& segment);
 
 const map::Corridor& corridor_named(const map::Map& map, std::string_view name);
 const map::Door& door_named(const map::Map& map, std::string_view name);
+const map::Room& room_named(const map::Map& map, std::string_view name);
 
 // Where a robot following `corridor` stops for `door`: the gap's middle
 // projected on the corridor's centre line. The door must join the corridor.

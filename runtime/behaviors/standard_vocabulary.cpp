@@ -4,6 +4,9 @@
 
 #include <fmt/format.h>
 
+#include "behaviors/detect_light.hpp"
+#include "behaviors/gripper.hpp"
+
 namespace tino::behaviors {
 
 namespace {
@@ -47,6 +50,14 @@ void register_standard_behaviors(Vocabulary& vocabulary) {
                  [](const BehaviorContext& c, const Arguments& a) {
                    return std::make_unique<GoTo>(c.lps, c.blender, c.tuning, place_point(c.map(), a[0].name), a[0].name);
                  });
+  vocabulary.add({"DetectLight", {{"room", {Kind::room}}}, true, "in the room, tell whether its light is on"},
+                 [](const BehaviorContext& c, const Arguments& a) {
+                   return std::make_unique<DetectLight>(c.lps, c.blender, room_named(c.map(), a[0].name));
+                 });
+  vocabulary.add({"PickUp", {}, false, "pick up the package lying in the robot's room"},
+                 [](const BehaviorContext& c, const Arguments&) { return std::make_unique<PickUp>(c.lps, c.gripper); });
+  vocabulary.add({"PutDown", {}, false, "put the package the robot holds down in its room"},
+                 [](const BehaviorContext& c, const Arguments&) { return std::make_unique<PutDown>(c.lps, c.gripper); });
   vocabulary.add({"SenseDoor", {door}, true, "close to the door, tell whether it is open (sonar)"}, sense_door);
   vocabulary.add({"SenseOpenDoor", {door}, true, "the same as SenseDoor, under the thesis's name"}, sense_door);
 }

@@ -161,7 +161,7 @@ std::string Vocabulary::manifest() const {
 
 VocabularyCatalogue::VocabularyCatalogue(const Vocabulary& vocabulary, const Lps& lps, FuzzyBlender& blender,
                                          BehaviorTuning tuning)
-    : vocabulary_(vocabulary), tuning_(tuning), context_{lps, blender, tuning_} {}
+    : vocabulary_(vocabulary), tuning_(tuning), context_{lps, blender, gripper_, tuning_} {}
 
 std::unique_ptr<executor::RunningBehavior> VocabularyCatalogue::make(const activity::BehaviorRequest& request) {
   return vocabulary_.make(request, context_);

@@ -20,6 +20,7 @@
 
 #include "activity/executor.hpp"
 #include "behaviors/behaviors.hpp"
+#include "behaviors/gripper.hpp"
 #include "executor/behavior_catalogue.hpp"
 
 namespace tino::behaviors {
@@ -54,11 +55,12 @@ struct Argument {
   ArtifactKind kind = ArtifactKind::none;
 };
 
-// What a factory makes a behavior over: one robot's LPS (with its map) and
-// blender, and the tuning shared by the standard behaviors.
+// What a factory makes a behavior over: one robot's LPS (with its map),
+// blender and gripper channel, and the tuning shared by the standard behaviors.
 struct BehaviorContext {
   const Lps& lps;
   FuzzyBlender& blender;
+  GripperChannel& gripper;
   const BehaviorTuning& tuning;
 
   const map::Map& map() const { return lps.map(); }
@@ -117,10 +119,13 @@ class VocabularyCatalogue final : public executor::BehaviorCatalogue {
   VocabularyCatalogue& operator=(const VocabularyCatalogue&) = delete;
 
   std::unique_ptr<executor::RunningBehavior> make(const activity::BehaviorRequest& request) override;
+  // The GRIPPER commands the behaviors asked for, for the caller to send.
+  GripperChannel& gripper() { return gripper_; }
 
  private:
   const Vocabulary& vocabulary_;
   BehaviorTuning tuning_;
+  GripperChannel gripper_;
   BehaviorContext context_;
 };
 
