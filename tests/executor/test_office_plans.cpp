@@ -10,30 +10,30 @@
 using namespace tino;
 using namespace tino::activity;
 
-TEST_CASE("office plans: RobotExecutor and ScriptedExecutor agree in all four door worlds") {
+TEST_CASE("office plans: RobotExecutor and ScriptedExecutor agree in every door world") {
   const auto& registry = generated::office::activities();
+  const std::vector<std::string> doors{"OpenDoor2", "OpenDoor3", "OpenDoor4", "OpenDoor6", "OpenDoor8"};
   for (const auto& name : registry.names()) {
-    for (const bool door4 : {false, true}) {
-      for (const bool door8 : {false, true}) {
-        CAPTURE(name);
-        CAPTURE(door4);
-        CAPTURE(door8);
-        const std::map<std::string, bool> world{{"OpenDoor4", door4}, {"OpenDoor8", door8}};
-        ScriptedExecutor scripted({.world = world});
-        const RunResult expected = scripted.run(*registry.make(name));
+    for (unsigned bits = 0; bits < (1u << doors.size()); ++bits) {
+      std::map<std::string, bool> world;
+      for (std::size_t d = 0; d < doors.size(); ++d) world[doors[d]] = (bits >> d) & 1u;
+      CAPTURE(name);
+      CAPTURE(bits);
+      ScriptedExecutor scripted({.world = world});
+      const RunResult expected = scripted.run(*registry.make(name));
 
-        test::FakeCatalogue catalogue({.world = world});
-        executor::RobotExecutor robot(catalogue);
-        const RunResult got = robot.run(*registry.make(name), 1000);
+      test::FakeCatalogue catalogue({.world = world});
+      executor::RobotExecutor robot(catalogue);
+      const RunResult got = robot.run(*registry.make(name), 1000);
 
-        CHECK(got.outcome == expected.outcome);
-        CHECK(got.started() == expected.started());
-        CHECK(got.cost == expected.cost);
-        CHECK(got.cycles == expected.cycles);
-        REQUIRE(got.trace.size() == expected.trace.size());
-        for (std::size_t i = 0; i < got.trace.size(); ++i) CHECK(describe(got.trace[i]) == describe(expected.trace[i]));
-        CHECK(got.outcome == (door4 || door8 ? Outcome::succeeded : Outcome::failed));
-      }
+      CHECK(got.outcome == expected.outcome);
+      CHECK(got.started() == expected.started());
+      CHECK(got.cost == expected.cost);
+      CHECK(got.cycles == expected.cycles);
+      REQUIRE(got.trace.size() == expected.trace.size());
+      for (std::size_t i = 0; i < got.trace.size(); ++i) CHECK(describe(got.trace[i]) == describe(expected.trace[i]));
+      if (name == "COND_PLAN_FOR_Room12")
+        CHECK(got.outcome == (world["OpenDoor4"] || world["OpenDoor8"] ? Outcome::succeeded : Outcome::failed));
     }
   }
 }

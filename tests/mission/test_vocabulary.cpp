@@ -40,6 +40,7 @@ std::string refusal(const Vocabulary& vocabulary, const activity::BehaviorReques
 struct Robot {
   Lps lps{office(), *pioneer::find_robot_params("pion1m"), Pose{15000, 8000, std::numbers::pi}};
   FuzzyBlender blender;
+  GripperChannel gripper;
 };
 
 // A user's behavior, registered the way a user's library does.
@@ -75,11 +76,19 @@ TEST_CASE("vocabulary: the office KB's bindings resolve against the map and make
   const Vocabulary& vocabulary = standard_vocabulary();
   Robot robot;
   const BehaviorTuning tuning;
-  const BehaviorContext context{robot.lps, robot.blender, tuning};
+  const BehaviorContext context{robot.lps, robot.blender, robot.gripper, tuning};
   CHECK(vocabulary.make(request("FollowCorridor", {"Corridor1", "Door4"}), context));
   CHECK(vocabulary.make(request("FollowCorridor", {"Corridor1", "Corridor5"}), context));
   CHECK(vocabulary.make(request("EnterDoor", {"Door8"}), context));
   CHECK(vocabulary.make(request("ExitDoor", {"Door6"}), context));
+  auto light = request("DetectLight", {"Room12"});
+  light.proposition = "LightRoom12On";
+  CHECK(vocabulary.make(light, context));
+  CHECK(vocabulary.make(request("PickUp", {}), context));
+  CHECK(vocabulary.make(request("PutDown", {}), context));
+  auto light_at_door = request("DetectLight", {"Door4"});
+  light_at_door.proposition = "LightRoom12On";
+  CHECK_THROWS_AS(vocabulary.make(light_at_door, context), std::invalid_argument);
   CHECK(vocabulary.make(request("GoTo", {"Room13"}), context));
   CHECK(vocabulary.make(request("GoTo", {"Corridor7"}), context));
   CHECK(vocabulary.make(request("GoTo", {"Door2"}), context));
@@ -98,8 +107,8 @@ TEST_CASE("vocabulary: the office KB's bindings resolve against the map and make
 TEST_CASE("vocabulary: unknown names, wrong arity, missing artifacts and wrong kinds are refused with the reason") {
   const Vocabulary& vocabulary = standard_vocabulary();
   CHECK(refusal(vocabulary, request("Fly", {})) ==
-        "no behavior named `Fly` in the vocabulary (known: AvoidObstacles, EnterDoor, ExitDoor, FollowCorridor, GoTo, "
-        "SenseDoor, SenseOpenDoor)");
+        "no behavior named `Fly` in the vocabulary (known: AvoidObstacles, DetectLight, EnterDoor, ExitDoor, "
+        "FollowCorridor, GoTo, PickUp, PutDown, SenseDoor, SenseOpenDoor)");
   CHECK(refusal(vocabulary, request("EnterDoor", {})) == "EnterDoor(door: a door) takes 1 artifact, not EnterDoor()");
   CHECK(refusal(vocabulary, request("AvoidObstacles", {"Door4"})) ==
         "AvoidObstacles() takes 0 artifacts, not AvoidObstacles(Door4)");
@@ -119,7 +128,7 @@ TEST_CASE("vocabulary: unknown names, wrong arity, missing artifacts and wrong k
   // What only the behavior can tell: Door8 is not on Corridor1.
   Robot robot;
   const BehaviorTuning tuning;
-  CHECK_THROWS_AS(vocabulary.make(request("FollowCorridor", {"Corridor1", "Door8"}), {robot.lps, robot.blender, tuning}),
+  CHECK_THROWS_AS(vocabulary.make(request("FollowCorridor", {"Corridor1", "Door8"}), {robot.lps, robot.blender, robot.gripper, tuning}),
                   std::invalid_argument);
 }
 

@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "activity/activity.hpp"
+#include "behaviors/standard_vocabulary.hpp"
 #include "mail_activities.hpp"
 #include "mission/lockstep.hpp"
 #include "surveillance_activities.hpp"
@@ -178,10 +179,10 @@ TEST_CASE("the surveillance plan for LightRoom10Off: back in Corridor1 when dark
   }
 }
 
-TEST_CASE("the catalogue makes DetectLight of a room and PickUp/PutDown of nothing, and refuses the rest with a reason") {
+TEST_CASE("the standard vocabulary makes DetectLight of a room and PickUp/PutDown of nothing, and refuses the rest with a reason") {
   behaviors::Lps lps(office_map(), *pioneer::find_robot_params("pion1m"), {12500, 4500, 0});
   behaviors::FuzzyBlender blender;
-  behaviors::Catalogue catalogue(lps, blender);
+  behaviors::VocabularyCatalogue catalogue(behaviors::standard_vocabulary(), lps, blender);
   const auto request = [](std::string name, std::vector<std::string> artifacts, bool sensing) {
     activity::BehaviorRequest r;
     r.behavior = {std::move(name), std::move(artifacts)};
@@ -192,7 +193,7 @@ TEST_CASE("the catalogue makes DetectLight of a room and PickUp/PutDown of nothi
   CHECK(catalogue.make(request("PickUp", {}, false)));
   CHECK(catalogue.make(request("PutDown", {}, false)));
   CHECK_THROWS_WITH(catalogue.make(request("DetectLight", {"Door4"}, true)),
-                    "DetectLight(Door4): the map has no room named `Door4`");
-  CHECK_THROWS_WITH(catalogue.make(request("PickUp", {"Room10"}, false)), doctest::Contains("takes nothing"));
+                    "DetectLight(Door4): `Door4` is a door in the map, but `room` takes a room");
+  CHECK_THROWS_WITH(catalogue.make(request("PickUp", {"Room10"}, false)), doctest::Contains("takes 0 artifacts"));
   CHECK_THROWS_WITH(catalogue.make(request("PutDown", {}, true)), doctest::Contains("senses nothing"));
 }
