@@ -4,4 +4,4 @@ target_include_directories(tino_driver PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 target_link_libraries(tino_driver PUBLIC tino_frontend tino_kb tino_reasoner tino_foe tino_planner)
 
 add_executable(tinoc tinoc.cpp)
-target_link_libraries(tinoc PRIVATE tino_driver tino_codegen tino_fond CLI11::CLI11)
+target_link_libraries(tinoc PRIVATE tino_driver tino_bindings tino_frommap tino_codegen tino_fond CLI11::CLI11)

@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <iostream>
 
+#include "bindings/binding_check.hpp"
 #include "codegen/emit.hpp"
 #include "driver/compilation.hpp"
 #include "driver/exit_codes.hpp"
@@ -18,6 +19,7 @@
 #include "driver/planning.hpp"
 #include "foe/foe_output.hpp"
 #include "fond/fond_pddl.hpp"
+#include "frommap/from_map.hpp"
 #include "frontend/ast_printer.hpp"
 
 namespace {
@@ -40,6 +42,9 @@ struct Options {
   bool weak = false;
   bool validate = false;
   std::size_t max_states = foe::Foe::default_max_states;
+  std::vector<std::string> vocabularies;
+  std::string map_path;
+  std::string from_map;
 };
 
 int finish(Compilation& compilation, int code) {
@@ -155,7 +160,9 @@ int run(const Options& options) {
     std::cout << ast::to_source(compilation.ast());
     return finish(compilation, driver::exit_success);
   }
-  if (!compilation.elaborate() || !compilation.reason()) {
+  const bool bound = bindings::check_kb_bindings(compilation.ast(), {options.vocabularies, options.map_path},
+                                                 compilation.sources(), compilation.diagnostics());
+  if (!compilation.elaborate() || !bound || !compilation.reason()) {
     return finish(compilation, driver::exit_input_error);
   }
   std::optional<kb::Expr> init = compilation.model().init;
@@ -213,13 +220,23 @@ int run(const Options& options) {
   return finish(compilation, driver::exit_success);
 }
 
+// --from-map: the map's KB to -o FILE, or to standard output.
+int run_from_map(const Options& options) {
+  Compilation compilation;
+  auto kb = frommap::kb_from_map({options.from_map, options.init, options.goals}, compilation);
+  if (!kb) return finish(compilation, driver::exit_input_error);
+  driver::OutputFiles files(".");
+  files.add(options.output_dir.empty() ? "-" : options.output_dir, std::move(*kb));
+  return finish(compilation, files.commit(compilation.diagnostics()) ? driver::exit_success : driver::exit_input_error);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"tinoc: compiles a Tino knowledge base into its first-order extension, conditional plans and C++ activities"};
   app.set_version_flag("--version", "tinoc 0.1.0");
   Options options;
-  app.add_option("kb", options.kb_paths, "KB files, read as one KB in order (- reads standard input)")->required();
+  auto* kb = app.add_option("kb", options.kb_paths, "KB files, read as one KB in order (- reads standard input)");
   app.add_option("--goal", options.goals, "plan for this goal concept, e.g. Room12 or 'Corridor1 ⊓ LightRoom10Off' (repeatable)");
   app.add_option("--task", options.tasks, "plan for GOAL from the initial state FROM, written FROM:GOAL (repeatable)");
   app.add_option("--init", options.init, "initial state description (overrides the KB's init)");
@@ -236,8 +253,14 @@ int main(int argc, char** argv) {
   app.add_flag("--check", options.check, "parse and reason only");
   app.add_option("--max-states", options.max_states, "stop with an error when the FOE grows past N states")
       ->check(CLI::PositiveNumber);
+  app.add_option("--vocabulary", options.vocabularies,
+                 "check bindings against this behavior manifest too, besides the standard one (repeatable)");
+  app.add_option("--map", options.map_path, "check that every artifact a binding names is in this map, of its kind");
+  app.add_option("--from-map", options.from_map, "write the KB of this map's building (to -o FILE, or standard output)")
+      ->excludes(kb);
   try {
     app.parse(argc, argv);
+    if (options.kb_paths.empty() && options.from_map.empty()) throw CLI::RequiredError("kb (or --from-map FILE.map)");
   } catch (const CLI::ParseError& error) {
     int code = app.exit(error);
     return code == 0 ? driver::exit_success : driver::exit_usage_error;
@@ -249,6 +272,7 @@ int main(int argc, char** argv) {
     }
   }
   try {
+    if (!options.from_map.empty()) return run_from_map(options);
     return run(options);
   } catch (const std::exception& error) {
     std::cerr << fmt::format("internal error: {}\n", error.what());

@@ -137,7 +137,10 @@ TEST_CASE("generated/ is what tinoc generates from kb/ today") {
     if (!entry.is_directory()) continue;
     std::string name = entry.path().filename().string();
     fs::path dir = fresh_directory("regen-" + name);
-    Run run = tinoc("kb/" + name + ".kb --weak --emit colbert -o " + dir.string());
+    // As scripts/regenerate.sh: a KB's own behaviors are in kb/<name>.vocabulary.json.
+    const std::string manifest = "kb/" + name + ".vocabulary.json";
+    const std::string vocabulary = fs::exists(root / manifest) ? " --vocabulary " + manifest : "";
+    Run run = tinoc("kb/" + name + ".kb" + vocabulary + " --weak --emit colbert -o " + dir.string());
     REQUIRE_MESSAGE(run.code == 0, run.output);
     for (const auto& file : fs::directory_iterator(entry.path())) {
       if (file.path().filename() == "README.md") continue;
