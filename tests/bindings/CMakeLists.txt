@@ -3,6 +3,6 @@
 tino_add_test(test_bindings
   SOURCES test_vocabulary.cpp test_binding_check.cpp test_tinoc_bindings.cpp main.cpp
   LIBS tino_bindings tino_frontend fmt::fmt
-  LABELS compiler bindings)
+  LABELS bindings)
 add_dependencies(test_bindings tinoc)
 target_compile_definitions(test_bindings PRIVATE TINOC_PATH="$<TARGET_FILE:tinoc>")
