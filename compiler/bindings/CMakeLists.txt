@@ -15,3 +15,6 @@ add_custom_command(
 add_library(tino_bindings vocabulary.cpp vocabulary_loader.cpp located_map.cpp binding_check.cpp ${embedded_manifest})
 target_include_directories(tino_bindings PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 target_link_libraries(tino_bindings PUBLIC tino_ast tino_diagnostics tino_map PRIVATE fmt::fmt nlohmann_json::nlohmann_json)
+
+# Feeds arbitrary bytes to the manifest reader (built only with -DTINO_FUZZ=ON).
+tino_add_fuzzer(fuzz_vocabulary_manifest SOURCES fuzz_vocabulary_manifest.cpp LIBS tino_bindings)

@@ -41,9 +41,14 @@ std::optional<LocatedMap> load_located_map(const std::string& path, SourceManage
   }
   std::ostringstream text;
   text << in.rdbuf();
+  return read_located_map(path, text.str(), sources, diagnostics);
+}
+
+std::optional<LocatedMap> read_located_map(const std::string& path, std::string text, SourceManager& sources,
+                                           DiagnosticEngine& diagnostics) {
   LocatedMap located;
   located.path = path;
-  located.file = sources.add(path, text.str());
+  located.file = sources.add(path, std::move(text));
   try {
     located.map = map::parse_map(sources.file(located.file).text(), path);
   } catch (const map::MapError& error) {

@@ -31,5 +31,8 @@ struct LocatedMap {
 // reported as a located error and gives nullopt.
 std::optional<LocatedMap> load_located_map(const std::string& path, SourceManager& sources,
                                            DiagnosticEngine& diagnostics);
+// The same from the map's text (tests, fuzzing); `path` is shown in messages.
+std::optional<LocatedMap> read_located_map(const std::string& path, std::string text, SourceManager& sources,
+                                           DiagnosticEngine& diagnostics);
 
 }  // namespace tino::bindings

@@ -139,8 +139,9 @@ class Reader {
     const Point gap_mid = door.gap.midpoint();
     const Point approach = project(gap_mid, corridor->centre_line);
     if (const double off = distance(gap_mid, approach); off > corridor->width_mm / 2 + placement_tolerance_mm) {
-      diagnostics_.error(fmt::format("the gap of door `{}` is {} from the centre line of `{}`, outside its width of {}",
-                                     door.name, metres(off), corridor->name, metres(corridor->width_mm)),
+      diagnostics_.error(fmt::format("the gap of door `{}` is {} from the centre line of `{}`, not on its side ({} "
+                                     "from it, half the corridor's width)",
+                                     door.name, metres(off), corridor->name, metres(corridor->width_mm / 2)),
                          at(door.name))
           .notes.push_back({fmt::format("note: `{}` is defined here", corridor->name), at(corridor->name)});
       placed = false;

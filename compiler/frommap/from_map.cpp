@@ -51,13 +51,12 @@ void verify(const std::string& kb, const std::string& display_path, const bindin
                                      compilation.diagnostics().render()));
 }
 
-}  // namespace
-
-std::optional<std::string> kb_from_map(const Request& request, driver::Compilation& compilation) {
+// The KB of a map that has been read.
+std::optional<std::string> kb_of(const Request& request, const std::optional<bindings::LocatedMap>& located,
+                                 driver::Compilation& compilation) {
+  if (!located) return std::nullopt;
   SourceManager& sources = compilation.sources();
   DiagnosticEngine& diagnostics = compilation.diagnostics();
-  const auto located = bindings::load_located_map(request.map_path, sources, diagnostics);
-  if (!located) return std::nullopt;
   const auto building = read_building(*located, sources, diagnostics);
   if (!building) return std::nullopt;
   const Names names(*building);
@@ -74,6 +73,21 @@ std::optional<std::string> kb_from_map(const Request& request, driver::Compilati
   return write_kb(*building, names,
                   {request.map_path, request.init.empty() ? std::vector<std::string>{} : std::vector{request.init},
                    request.goals});
+}
+
+}  // namespace
+
+std::optional<std::string> kb_from_map(const Request& request, driver::Compilation& compilation) {
+  return kb_of(request, bindings::load_located_map(request.map_path, compilation.sources(), compilation.diagnostics()),
+               compilation);
+}
+
+std::optional<std::string> kb_from_map_text(const Request& request, std::string map_text,
+                                            driver::Compilation& compilation) {
+  return kb_of(request,
+               bindings::read_located_map(request.map_path, std::move(map_text), compilation.sources(),
+                                          compilation.diagnostics()),
+               compilation);
 }
 
 }  // namespace tino::frommap

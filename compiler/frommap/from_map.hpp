@@ -28,5 +28,8 @@ struct Request {
 // (the map's problems, or an --init/--goal that names no concept of the KB).
 // `compilation` is the run's: it receives the map file and the generated KB.
 std::optional<std::string> kb_from_map(const Request& request, driver::Compilation& compilation);
+// The same from the map's text (tests, fuzzing); request.map_path names it.
+std::optional<std::string> kb_from_map_text(const Request& request, std::string map_text,
+                                            driver::Compilation& compilation);
 
 }  // namespace tino::frommap

@@ -22,7 +22,8 @@ std::string wrapped(const std::string& head, const std::vector<std::string>& ite
     const std::string piece = items[i] + (i + 1 < items.size() ? "," : "");
     if (i > 0) {
       if (column + 1 + piece.size() > line_width) {
-        out += "\n" + std::string(indent, ' ');
+        out += '\n';
+        out.append(indent, ' ');
         column = indent;
       } else {
         out += ' ';
@@ -95,9 +96,15 @@ class Writer {
         "// nothing. A move's start is averaged over the points the robot can be at in its place.\n",
         text.map_path, b_.corridors.size(), b_.corridors.size() == 1 ? "" : "s", b_.rooms.size(),
         b_.rooms.size() == 1 ? "" : "s", b_.doors.size(), b_.doors.size() == 1 ? "" : "s");
-    if (text.init.empty() || text.goals.empty())
-      out_ += "// Write the initial state and the goals (`init Corridor1;`, `goal Room12;`) or give\n"
-              "// them to --from-map with --init and --goal.\n";
+    if (text.init.empty() || text.goals.empty()) {
+      // The examples name the place of the map's RobotHome, and its last room.
+      std::string start = b_.corridors.front()->name;
+      if (const auto home = b_.map->robot_home())
+        if (std::string place = b_.map->place_at({home->x_mm, home->y_mm}); !place.empty()) start = place;
+      out_ += fmt::format("// Write the initial state and the goals (`init {};`{}) or give them to\n"
+                          "// --from-map with --init and --goal.\n",
+                          start, b_.rooms.empty() ? "" : fmt::format(", `goal {};`", b_.rooms.back()->name));
+    }
   }
 
   void concepts() {
