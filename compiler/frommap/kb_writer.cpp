@@ -144,7 +144,7 @@ class Writer {
     for (const Junction& j : b_.junctions) {
       for (const auto& [from, to] : {std::pair{j.a, j.b}, std::pair{j.b, j.a}}) {
         out_ += fmt::format("moving {} = FollowCorridor({}, {}) cost {};\n", n_.follow_to_corridor(from, to), from, to,
-                            cost(follow_cost_m(b_, *b_.map->find_corridor(from), j.at)));
+                            cost(junction_cost_m(b_, *b_.map->find_corridor(from), j)));
         rows.push_back({n_.corridors.value(from), n_.corridors.value(to)});
       }
     }
@@ -159,7 +159,7 @@ class Writer {
     std::vector<Row> rows;
     for (const DoorLink& d : b_.doors) {
       out_ += fmt::format("moving {} = FollowCorridor({}, {}) cost {};\n", n_.follow_to_door(d.corridor, d.door),
-                          d.corridor, d.door, cost(follow_cost_m(b_, *b_.map->find_corridor(d.corridor), d.approach)));
+                          d.corridor, d.door, cost(door_approach_cost_m(b_, *b_.map->find_corridor(d.corridor), d)));
       rows.push_back({n_.corridors.value(d.corridor), n_.doors.value(d.door)});
     }
     const std::string c = n_.corridors.full_template("C");

@@ -21,19 +21,18 @@ double along(const map::Segment& s, map::Point p) {
 // Points closer than this are one place.
 constexpr double same_point_mm = 1;
 
-}  // namespace
-
-double follow_cost_m(const Building& building, const map::Corridor& corridor, map::Point target) {
+// The mean distance along the corridor's centre line from `starts` to
+// `target`, starts at the target itself left out.
+double mean_distance_m(const map::Corridor& corridor, std::vector<map::Point> starts, map::Point target) {
   const map::Segment& line = corridor.centre_line;
-  std::vector<double> starts{0, line.length()};
-  for (const Junction* j : building.junctions_of(corridor.name)) starts.push_back(along(line, j->at));
-  for (const DoorLink* d : building.doors_of_corridor(corridor.name)) starts.push_back(along(line, d->approach));
+  std::vector<double> at;
+  for (const map::Point& p : starts) at.push_back(along(line, p));
+  std::sort(at.begin(), at.end());
   const double goal = along(line, target);
-  std::sort(starts.begin(), starts.end());
   double total = 0;
   int count = 0;
   double previous = -same_point_mm * 2;
-  for (double s : starts) {
+  for (double s : at) {
     const bool repeated = s - previous < same_point_mm;
     previous = s;
     if (repeated || std::abs(s - goal) < same_point_mm) continue;
@@ -41,6 +40,27 @@ double follow_cost_m(const Building& building, const map::Corridor& corridor, ma
     ++count;
   }
   return count == 0 ? 0 : total / count / 1000;
+}
+
+}  // namespace
+
+double junction_cost_m(const Building& building, const map::Corridor& corridor, const Junction& junction) {
+  std::vector<map::Point> starts;
+  for (const Junction* j : building.junctions_of(corridor.name))
+    if (j != &junction) starts.push_back(j->at);
+  if (starts.empty()) {
+    // A dead end: the robot comes from one of the corridor's doors or its far end.
+    starts = {corridor.centre_line.a, corridor.centre_line.b};
+    for (const DoorLink* d : building.doors_of_corridor(corridor.name)) starts.push_back(d->approach);
+  }
+  return mean_distance_m(corridor, std::move(starts), junction.at);
+}
+
+double door_approach_cost_m(const Building& building, const map::Corridor& corridor, const DoorLink& door) {
+  std::vector<map::Point> starts{corridor.centre_line.a, corridor.centre_line.b};
+  for (const Junction* j : building.junctions_of(corridor.name)) starts.push_back(j->at);
+  for (const DoorLink* d : building.doors_of_corridor(corridor.name)) starts.push_back(d->approach);
+  return mean_distance_m(corridor, std::move(starts), door.approach);
 }
 
 double enter_cost_m(const DoorLink& door) {

@@ -5,17 +5,20 @@
 //
 // The KB's states say which place the robot is in, not where in it, and a
 // move's cost is one number, so a move's start is averaged over the points
-// where the robot can be in its place when the move begins:
-// - in a corridor: the ends of its centre line, its junctions and the
-//   approach points of its doors (the gap's middle projected on the centre
-//   line, where FollowCorridor stops), the move's own target left out;
-//   a FollowCorridor path runs along the centre line;
-// - in a room: the inside points of its doors (where EnterDoor stops,
-//   door_depth_mm past the gap); rooms are rectangles, so paths in them are
-//   straight.
-// EnterDoor runs from the approach point straight to the gap's middle and
-// door_depth_mm on; ExitDoor from the room's average start to the door's
-// inside point, through the gap, to the approach point.
+// where the robot can be in its place when the move begins. Paths along a
+// corridor follow its centre line; rooms are rectangles, so paths in them
+// are straight.
+// - FollowCorridor to a junction: from the corridor's other junctions (the
+//   robot is passing through); in a corridor with no other junction, from
+//   its doors' approach points and the ends of its centre line.
+// - FollowCorridor to a door: from the ends of the centre line, the
+//   junctions and the other doors' approach points (the gap's middle
+//   projected on the centre line, where FollowCorridor stops for a door).
+// - EnterDoor: from the approach point straight to the gap's middle, then
+//   door_depth_mm on into the room.
+// - ExitDoor: from the inside points of the room's doors (where EnterDoor
+//   stops), averaged, to the door's inside point, through the gap, to the
+//   approach point.
 
 #include <string>
 
@@ -23,7 +26,8 @@
 
 namespace tino::frommap {
 
-double follow_cost_m(const Building& building, const map::Corridor& corridor, map::Point target);
+double junction_cost_m(const Building& building, const map::Corridor& corridor, const Junction& junction);
+double door_approach_cost_m(const Building& building, const map::Corridor& corridor, const DoorLink& door);
 double enter_cost_m(const DoorLink& door);
 double exit_cost_m(const Building& building, const DoorLink& door);
 

@@ -51,6 +51,7 @@ TEST_CASE("the office KB: the concepts, moves and bindings of kb/office.kb, in f
 // Corridor1's centre line runs along y = 8000 from x = 6000 (its junction
 // with Corridor5) to 16000; Door2, Door4 and Door3 stop the robot at x =
 // 8950, 12450 and 13450; EnterDoor goes 1 m to the gap and 1 m beyond.
+// How each start is averaged: compiler/frommap/path_costs.hpp.
 TEST_CASE("costs are path lengths in metres") {
   const auto run = tinoc("--from-map kb/office.map");
   REQUIRE(run.code == 0);
@@ -62,8 +63,10 @@ TEST_CASE("costs are path lengths in metres") {
   };
   // From Corridor1's other points (6000, 8950, 13450, 16000) to Door4 at 12450.
   CHECK(cost_of("FollowC1ToD4") == doctest::Approx((6450 + 3500 + 1000 + 3550) / 4.0 / 1000).epsilon(0.002));
-  // From Corridor5's points other than its junction with Corridor7 (y 1000): y 8000 and Door6 at 4450.
-  CHECK(cost_of("FollowC5ToC7") == doctest::Approx((7000 + 3450) / 2.0 / 1000).epsilon(0.002));
+  // Passing through Corridor5 (x = 6000): from its junction with Corridor1 (y = 8000) to Corridor7's (y = 1000).
+  CHECK(cost_of("FollowC5ToC7") == doctest::Approx(7.0));
+  // Corridor1 meets no other corridor: from its doors and far end (8950, 12450, 13450, 16000) to x = 6000.
+  CHECK(cost_of("FollowC1ToC5") == doctest::Approx((2950 + 6450 + 7450 + 10000) / 4.0 / 1000).epsilon(0.002));
   CHECK(cost_of("EnterD4") == doctest::Approx(2.0));
   // Room12 has Door4 and Door8; inside points 1 m past each gap, 3 m apart.
   CHECK(cost_of("ExitD4") == doctest::Approx((0 + 3000) / 2.0 / 1000 + 2.0));
