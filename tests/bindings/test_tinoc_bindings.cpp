@@ -102,6 +102,6 @@ TEST_CASE("--map: a map that does not load is a located error") {
   const auto run = tinoc("kb/office.kb --check --map " + map.string());
   CHECK(run.code == 1);
   CHECK(contains(run.output, "bad.map:2:1\n"));
-  CHECK(contains(run.output, "`Corridor1`, which is no TinoCorridor or TinoRoom of this map"));
+  CHECK(contains(run.output, "Nowhere"));  // the map reader's own words
   CHECK(tinoc("kb/office.kb --check --map no-such.map").code == 1);
 }

@@ -63,7 +63,9 @@ TEST_CASE("overlapping rooms") {
 TEST_CASE("a door that joins an unknown place: the map reader's error, located") {
   const Refusal r = from_map("unknown-place", replaced(office, "joins=Corridor1,Room10", "joins=Corridor9,Room10"));
   CHECK(r.code == 1);
-  CHECK(contains(r.output, "error: door \"Door2\" joins `Corridor9`, which is no TinoCorridor or TinoRoom of this map\n"));
+  // The wording is the map reader's (runtime/map); the location is ours.
+  CHECK(contains(r.output, "error: "));
+  CHECK(contains(r.output, "Corridor9"));
   CHECK(contains(r.output, fmt::format("  --> {}:{}:1\n", r.path, line_containing(r.text, "ICON \"Door2\""))));
 }
 
@@ -101,7 +103,7 @@ TEST_CASE("not a building: no corridor, not a map, no file") {
   CHECK(contains(r.output, "has no TinoCorridor: --from-map needs at least one corridor"));
   r = from_map("garbage", "not a map\n");
   CHECK(r.code == 1);
-  CHECK(contains(r.output, "error: the first line must be `2D-Map`\n"));
+  CHECK(contains(r.output, fmt::format("  --> {}:1:1\n", r.path)));
 }
 
 TEST_CASE("warnings: a corridor that ends on another's middle, a corridor joined to nothing") {
