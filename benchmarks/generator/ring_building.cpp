@@ -1,9 +1,9 @@
 #include "generator/ring_building.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <vector>
-
-#include <fmt/format.h>
 
 namespace tino::bench {
 
@@ -11,12 +11,12 @@ namespace {
 
 // Millimetres. A column is a room's width; corridors are 2 m wide.
 constexpr int column_width = 5000;
-constexpr int margin = 2000;          // the vertical corridors' strip on either side
+constexpr int margin = 2000;  // the vertical corridors' strip on either side
 constexpr int room_depth = 5000;
 constexpr int corridor_width = 2000;
-constexpr int gap = 900;              // a door's opening
-constexpr int bottom_centre = room_depth + corridor_width / 2;                  // y of the bottom row
-constexpr int top_centre = bottom_centre + corridor_width + room_depth;        // y of the top row
+constexpr int gap = 900;                                                 // a door's opening
+constexpr int bottom_centre = room_depth + corridor_width / 2;           // y of the bottom row
+constexpr int top_centre = bottom_centre + corridor_width + room_depth;  // y of the top row
 constexpr int height = top_centre + corridor_width / 2 + room_depth;
 
 struct Wall {
@@ -41,12 +41,14 @@ class Generator {
     walls_.push_back({0, height, 0, 0});
 
     std::string text = "2D-Map\n";
-    text += fmt::format("MinPos: 0 0\nMaxPos: {0} {1}\nLineMinPos: 0 0\nLineMaxPos: {0} {1}\nNumLines: {2}\n"
-                        "Resolution: 100\n",
-                        width, height, walls_.size());
-    text += "MapInfo: BoundaryType Name=TinoCorridor \"Label=Corridor\" \"Desc=centre line; width=<mm> in the description\"\n"
-            "MapInfo: SectorType Name=TinoRoom \"Label=Room\" \"Desc=room rectangle\"\n"
-            "MapInfo: BoundaryType Name=TinoDoor \"Label=Door\" \"Desc=door gap; joins=<place>,<place> in the description\"\n";
+    text += fmt::format(
+        "MinPos: 0 0\nMaxPos: {0} {1}\nLineMinPos: 0 0\nLineMaxPos: {0} {1}\nNumLines: {2}\n"
+        "Resolution: 100\n",
+        width, height, walls_.size());
+    text +=
+        "MapInfo: BoundaryType Name=TinoCorridor \"Label=Corridor\" \"Desc=centre line; width=<mm> in the description\"\n"
+        "MapInfo: SectorType Name=TinoRoom \"Label=Room\" \"Desc=room rectangle\"\n"
+        "MapInfo: BoundaryType Name=TinoDoor \"Label=Door\" \"Desc=door gap; joins=<place>,<place> in the description\"\n";
     text += fmt::format("Cairn: RobotHome {} {} 0 \"\" ICON \"RobotHome\"\n", margin + column_width / 2, top_centre);
     text += cairns_;
     text += "LINES\n";
@@ -82,8 +84,8 @@ class Generator {
     const int low = slot == 0 ? bottom_centre + corridor_width / 2 : slot == 1 ? top_centre + corridor_width / 2 : 0;
     const int high = low + room_depth;
     const std::string name = fmt::format("Room{}", ++room_count_);
-    cairns_ += fmt::format("Cairn: TinoRoom {} {} 0 \"\" ICON \"{}\" {} {} {} {}\n", (x1 + x2) / 2, (low + high) / 2, name,
-                           x1, low, x2, high);
+    cairns_ += fmt::format("Cairn: TinoRoom {} {} 0 \"\" ICON \"{}\" {} {} {} {}\n", (x1 + x2) / 2, (low + high) / 2,
+                           name, x1, low, x2, high);
     // A room between the rows opens onto the top row in even columns and the
     // bottom row in odd ones; the far room onto both.
     const bool far = slot == 0 && column == columns_ - 1;
@@ -99,8 +101,8 @@ class Generator {
 
   void door(int column, int y, const std::string& corridor, const std::string& room) {
     const int mid = left(column) + column_width / 2;
-    cairns_ += fmt::format("Cairn: TinoDoor {} {} 90 \"joins={},{}\" ICON \"Door{}\" {} {} {} {}\n", mid, y, corridor, room,
-                           ++door_count_, mid - gap / 2, y, mid + gap / 2, y);
+    cairns_ += fmt::format("Cairn: TinoDoor {} {} 90 \"joins={},{}\" ICON \"Door{}\" {} {} {} {}\n", mid, y, corridor,
+                           room, ++door_count_, mid - gap / 2, y, mid + gap / 2, y);
   }
 
   // A horizontal wall, with the door's gap in its middle when it has one.

@@ -1,8 +1,8 @@
 // tino_ring_map ROOMS [-o FILE]: writes a generated ring building's map
 // (ring_building.hpp), for `tinoc --from-map` and tino-sim.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <fstream>
 #include <iostream>
 

@@ -18,10 +18,14 @@ std::optional<ArtifactKind> kind_in_map(const map::Map& map, std::string_view na
 
 std::string_view article_kind(ArtifactKind kind) {
   switch (kind) {
-    case ArtifactKind::corridor: return "a corridor";
-    case ArtifactKind::door: return "a door";
-    case ArtifactKind::room: return "a room";
-    default: return "something else";
+    case ArtifactKind::corridor:
+      return "a corridor";
+    case ArtifactKind::door:
+      return "a door";
+    case ArtifactKind::room:
+      return "a room";
+    default:
+      return "something else";
   }
 }
 
@@ -46,9 +50,10 @@ class Checker {
     check_senses(action, sensing, *behavior, binding->behavior.loc);
     if (binding->arguments.size() != behavior->parameters.size()) {
       diagnostics_
-          .error(fmt::format("`{}` takes {}, but {} given", behavior->name, arguments(behavior->parameters.size()),
-                             binding->arguments.size() == 1 ? "1 is" : fmt::format("{} are", binding->arguments.size())),
-                 binding->loc)
+          .error(
+              fmt::format("`{}` takes {}, but {} given", behavior->name, arguments(behavior->parameters.size()),
+                          binding->arguments.size() == 1 ? "1 is" : fmt::format("{} are", binding->arguments.size())),
+              binding->loc)
           .notes.push_back({declared_in(*behavior), std::nullopt});
       return;
     }
@@ -128,8 +133,8 @@ class Checker {
         fmt::format("parameter `{}` of `{}` takes {}", parameter.name, behavior.name, describe_kinds(parameter.kinds));
     if (!found) {
       if (parameter.accepts(ArtifactKind::none)) return;  // a plain word is fine here
-      Diagnostic& d = diagnostics_.error(
-          fmt::format("`{}` is not in the map {}", argument.text, map_->path), argument.loc);
+      Diagnostic& d =
+          diagnostics_.error(fmt::format("`{}` is not in the map {}", argument.text, map_->path), argument.loc);
       if (auto close = closest_name(argument.text, map_names(parameter)))
         d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
       d.notes.push_back({"note: " + wanted, std::nullopt});
@@ -138,8 +143,8 @@ class Checker {
     if (parameter.accepts(*found)) return;
     Diagnostic& d = diagnostics_.error(
         fmt::format("`{}` is {} in the map, but {}", argument.text, article_kind(*found), wanted), argument.loc);
-    d.notes.push_back({fmt::format("note: `{}` is defined here", argument.text),
-                       map_->object_loc(sources_, argument.text)});
+    d.notes.push_back(
+        {fmt::format("note: `{}` is defined here", argument.text), map_->object_loc(sources_, argument.text)});
     if (auto close = closest_name(argument.text, map_names(parameter)))
       d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
   }

@@ -1,11 +1,11 @@
 #include "bindings/vocabulary.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <array>
-#include <set>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <set>
 
 namespace tino::bindings {
 
@@ -13,11 +13,10 @@ namespace {
 
 using nlohmann::json;
 
-constexpr std::array kind_names{std::pair{ArtifactKind::corridor, std::string_view("corridor")},
-                                std::pair{ArtifactKind::door, std::string_view("door")},
-                                std::pair{ArtifactKind::room, std::string_view("room")},
-                                std::pair{ArtifactKind::place, std::string_view("place")},
-                                std::pair{ArtifactKind::none, std::string_view("none")}};
+constexpr std::array kind_names{
+    std::pair{ArtifactKind::corridor, std::string_view("corridor")},
+    std::pair{ArtifactKind::door, std::string_view("door")}, std::pair{ArtifactKind::room, std::string_view("room")},
+    std::pair{ArtifactKind::place, std::string_view("place")}, std::pair{ArtifactKind::none, std::string_view("none")}};
 
 bool is_kb_name(std::string_view text) {
   const auto start = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
@@ -54,7 +53,8 @@ class ManifestReader {
     for (const json& entry : behaviors) {
       BehaviorSpec behavior = read_behavior(entry);
       if (!seen.insert(behavior.name).second)
-        fail(fmt::format("behavior `{}` is declared twice in this manifest", behavior.name), second_occurrence(behavior.name));
+        fail(fmt::format("behavior `{}` is declared twice in this manifest", behavior.name),
+             second_occurrence(behavior.name));
       manifest_.behaviors.push_back(std::move(behavior));
     }
     return std::move(manifest_);
@@ -108,7 +108,8 @@ class ManifestReader {
     std::string name = string_field(object, "name", what);
     const auto at = locate(name);
     if (!is_kb_name(name))
-      fail(fmt::format("{} `{}` is not a KB name (letters, digits and `_`, not starting with a digit)", what, name), at);
+      fail(fmt::format("{} `{}` is not a KB name (letters, digits and `_`, not starting with a digit)", what, name),
+           at);
     return name;
   }
 
@@ -145,7 +146,8 @@ class ManifestReader {
     if (!kinds.is_array() || kinds.empty())
       fail(fmt::format("`kinds` of parameter `{}` of {} must be a non-empty array of kinds", parameter.name, behavior));
     for (const json& k : kinds) {
-      if (!k.is_string()) fail(fmt::format("the kinds of parameter `{}` of {} must be strings", parameter.name, behavior));
+      if (!k.is_string())
+        fail(fmt::format("the kinds of parameter `{}` of {} must be strings", parameter.name, behavior));
       const std::string name = k.get<std::string>();
       const auto kind = kind_from_name(name);
       if (!kind) {
@@ -184,11 +186,21 @@ std::string describe_kinds(const std::vector<ArtifactKind>& kinds) {
   std::vector<std::string> words;
   for (ArtifactKind kind : kinds) {
     switch (kind) {
-      case ArtifactKind::corridor: words.emplace_back("a corridor"); break;
-      case ArtifactKind::door: words.emplace_back("a door"); break;
-      case ArtifactKind::room: words.emplace_back("a room"); break;
-      case ArtifactKind::place: words.emplace_back("a place (a corridor or a room)"); break;
-      case ArtifactKind::none: words.emplace_back("a plain word"); break;
+      case ArtifactKind::corridor:
+        words.emplace_back("a corridor");
+        break;
+      case ArtifactKind::door:
+        words.emplace_back("a door");
+        break;
+      case ArtifactKind::room:
+        words.emplace_back("a room");
+        break;
+      case ArtifactKind::place:
+        words.emplace_back("a place (a corridor or a room)");
+        break;
+      case ArtifactKind::none:
+        words.emplace_back("a plain word");
+        break;
     }
   }
   if (words.size() <= 1) return words.empty() ? std::string() : words.front();
@@ -222,7 +234,9 @@ bool BehaviorSpec::same_signature(const BehaviorSpec& other) const {
   return name == other.name && parameters == other.parameters && senses == other.senses;
 }
 
-Manifest parse_manifest(std::string_view text, std::string path) { return ManifestReader(text, std::move(path)).read(); }
+Manifest parse_manifest(std::string_view text, std::string path) {
+  return ManifestReader(text, std::move(path)).read();
+}
 
 void Vocabulary::add(const Manifest& manifest) {
   for (const BehaviorSpec& behavior : manifest.behaviors) {

@@ -1,11 +1,11 @@
 #include "bindings/vocabulary_loader.hpp"
 
+#include <fmt/format.h>
+
 #include <cerrno>
 #include <cstring>
 #include <fstream>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "bindings/standard_vocabulary.hpp"
 

@@ -1,10 +1,10 @@
 #include "frommap/building.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "kb/syntax_errors.hpp"
 
@@ -82,9 +82,9 @@ class Reader {
     for (const auto& c : map_.corridors) building_.corridors.push_back(&c);
     for (const auto& r : map_.rooms) building_.rooms.push_back(&r);
     if (map_.corridors.empty())
-      diagnostics_.error(fmt::format("the map {} has no TinoCorridor: --from-map needs at least one corridor",
-                                     located_.path),
-                         SourceLoc{located_.file, 0, 0, 0});
+      diagnostics_.error(
+          fmt::format("the map {} has no TinoCorridor: --from-map needs at least one corridor", located_.path),
+          SourceLoc{located_.file, 0, 0, 0});
     check_names();
     for (const auto& door : map_.doors) read_door(door);
     check_rooms();
@@ -114,23 +114,24 @@ class Reader {
     const map::Corridor* corridor = map_.find_corridor(door.joins[0]);
     const map::Room* room = map_.find_room(door.joins[1]);
     if (!corridor || !room) {
-      Diagnostic& d = diagnostics_.error(
-          fmt::format("door `{}` joins `{}` and `{}`, not a corridor and a room", door.name, door.joins[0], door.joins[1]),
-          at(door.name));
+      Diagnostic& d = diagnostics_.error(fmt::format("door `{}` joins `{}` and `{}`, not a corridor and a room",
+                                                     door.name, door.joins[0], door.joins[1]),
+                                         at(door.name));
       if (map_.find_room(door.joins[0]) && map_.find_corridor(door.joins[1]))
         d.notes.push_back({fmt::format("help: write the corridor first, `joins={},{}`: EnterDoor goes from a door's "
                                        "first place into its second",
                                        door.joins[1], door.joins[0]),
                            std::nullopt});
       else
-        d.notes.push_back({"note: the standard vocabulary's EnterDoor and ExitDoor go between a corridor and a room",
-                           std::nullopt});
+        d.notes.push_back(
+            {"note: the standard vocabulary's EnterDoor and ExitDoor go between a corridor and a room", std::nullopt});
       return;
     }
     bool placed = true;
     if (!on_boundary(*room, door.gap)) {
-      diagnostics_.error(fmt::format("the gap of door `{}` is not on the boundary of its room `{}`", door.name, room->name),
-                         at(door.name))
+      diagnostics_
+          .error(fmt::format("the gap of door `{}` is not on the boundary of its room `{}`", door.name, room->name),
+                 at(door.name))
           .notes.push_back({fmt::format("note: `{}` is the rectangle ({}, {}) to ({}, {})", room->name, room->min.x,
                                         room->min.y, room->max.x, room->max.y),
                             at(room->name)});
@@ -139,10 +140,11 @@ class Reader {
     const Point gap_mid = door.gap.midpoint();
     const Point approach = project(gap_mid, corridor->centre_line);
     if (const double off = distance(gap_mid, approach); off > corridor->width_mm / 2 + placement_tolerance_mm) {
-      diagnostics_.error(fmt::format("the gap of door `{}` is {} from the centre line of `{}`, not on its side ({} "
-                                     "from it, half the corridor's width)",
-                                     door.name, metres(off), corridor->name, metres(corridor->width_mm / 2)),
-                         at(door.name))
+      diagnostics_
+          .error(fmt::format("the gap of door `{}` is {} from the centre line of `{}`, not on its side ({} "
+                             "from it, half the corridor's width)",
+                             door.name, metres(off), corridor->name, metres(corridor->width_mm / 2)),
+                 at(door.name))
           .notes.push_back({fmt::format("note: `{}` is defined here", corridor->name), at(corridor->name)});
       placed = false;
     }
@@ -152,15 +154,20 @@ class Reader {
     Point normal{-(door.gap.b.y - door.gap.a.y) / length, (door.gap.b.x - door.gap.a.x) / length};
     const Point centre{(room->min.x + room->max.x) / 2, (room->min.y + room->max.y) / 2};
     if ((centre.x - gap_mid.x) * normal.x + (centre.y - gap_mid.y) * normal.y < 0) normal = {-normal.x, -normal.y};
-    building_.doors.push_back({door.name, corridor->name, room->name, gap_mid, approach,
+    building_.doors.push_back({door.name,
+                               corridor->name,
+                               room->name,
+                               gap_mid,
+                               approach,
                                {gap_mid.x + door_depth_mm * normal.x, gap_mid.y + door_depth_mm * normal.y}});
   }
 
   void check_rooms() {
     for (std::size_t i = 0; i < map_.rooms.size(); ++i) {
       const map::Room& room = map_.rooms[i];
-      const bool has_door = std::any_of(map_.doors.begin(), map_.doors.end(),
-                                        [&](const map::Door& d) { return d.joins[0] == room.name || d.joins[1] == room.name; });
+      const bool has_door = std::any_of(map_.doors.begin(), map_.doors.end(), [&](const map::Door& d) {
+        return d.joins[0] == room.name || d.joins[1] == room.name;
+      });
       if (!has_door)
         diagnostics_.error(fmt::format("room `{}` has no door", room.name), at(room.name))
             .notes.push_back({"help: add a TinoDoor with `joins=<corridor>,<room>` in its description", std::nullopt});
@@ -193,13 +200,15 @@ class Reader {
   void warn_if_t_junction(const map::Corridor& a, const map::Corridor& b) {
     for (const Point& end : {a.centre_line.a, a.centre_line.b}) {
       if (distance(end, project(end, b.centre_line)) > std::max(a.width_mm, b.width_mm) / 2) continue;
-      diagnostics_.warning(fmt::format("corridor `{}` ends on the middle of `{}`: no move is generated between them",
-                                       a.name, b.name),
-                           at(a.name))
-          .notes.push_back({fmt::format("note: the runtime's FollowCorridor meets corridors at the ends of their centre "
-                                        "lines; split `{}` there into two corridors",
-                                        b.name),
-                            std::nullopt});
+      diagnostics_
+          .warning(fmt::format("corridor `{}` ends on the middle of `{}`: no move is generated between them", a.name,
+                               b.name),
+                   at(a.name))
+          .notes.push_back(
+              {fmt::format("note: the runtime's FollowCorridor meets corridors at the ends of their centre "
+                           "lines; split `{}` there into two corridors",
+                           b.name),
+               std::nullopt});
       return;
     }
   }

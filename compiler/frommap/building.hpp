@@ -17,8 +17,8 @@
 namespace tino::frommap {
 
 struct Junction {
-  std::string a, b;   // the two corridors, in map order
-  map::Point at;      // where FollowCorridor(a, b) stops (as runtime/behaviors/artifacts.cpp finds it)
+  std::string a, b;  // the two corridors, in map order
+  map::Point at;     // where FollowCorridor(a, b) stops (as runtime/behaviors/artifacts.cpp finds it)
 };
 
 struct DoorLink {
@@ -32,7 +32,7 @@ struct Building {
   const map::Map* map = nullptr;
   std::vector<const map::Corridor*> corridors;  // map order
   std::vector<const map::Room*> rooms;
-  std::vector<DoorLink> doors;                  // map order
+  std::vector<DoorLink> doors;  // map order
   std::vector<Junction> junctions;
 
   std::vector<const DoorLink*> doors_of_corridor(const std::string& corridor) const;

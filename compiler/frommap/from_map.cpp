@@ -1,9 +1,9 @@
 #include "frommap/from_map.hpp"
 
+#include <fmt/format.h>
+
 #include <map>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "bindings/binding_check.hpp"
 #include "bindings/vocabulary_loader.hpp"
@@ -30,7 +30,8 @@ bool names_unique(const Building& building, const Names& names, const bindings::
         fmt::format("`{}` would name two things in the KB: it comes from `{}` and from {}", name, object, first),
         located.object_loc(sources, object));
     if (!it->second.empty())
-      d.notes.push_back({fmt::format("note: `{}` is defined here", it->second), located.object_loc(sources, it->second)});
+      d.notes.push_back(
+          {fmt::format("note: `{}` is defined here", it->second), located.object_loc(sources, it->second)});
     d.notes.push_back({"help: rename one of them in the map", std::nullopt});
   }
   return ok;
@@ -43,8 +44,8 @@ void verify(const std::string& kb, const std::string& display_path, const bindin
   const bool compiled = compilation.parse_text(display_path, kb) && compilation.elaborate();
   if (compiled) {
     const auto vocabulary = bindings::load_vocabulary({}, compilation.sources(), compilation.diagnostics());
-    if (vocabulary &&
-        bindings::check_bindings(compilation.ast(), *vocabulary, &located, compilation.sources(), compilation.diagnostics()))
+    if (vocabulary && bindings::check_bindings(compilation.ast(), *vocabulary, &located, compilation.sources(),
+                                               compilation.diagnostics()))
       return;
   }
   throw std::logic_error(fmt::format("the KB --from-map wrote for {} does not compile:\n{}", located.path,
@@ -70,9 +71,9 @@ std::optional<std::string> kb_of(const Request& request, const std::optional<bin
   for (const std::string& goal : request.goals) ok = compilation.resolve_expression(origin, goal).has_value() && ok;
   if (!ok) return std::nullopt;
   if (request.init.empty() && request.goals.empty()) return kb;
-  return write_kb(*building, names,
-                  {request.map_path, request.init.empty() ? std::vector<std::string>{} : std::vector{request.init},
-                   request.goals});
+  return write_kb(
+      *building, names,
+      {request.map_path, request.init.empty() ? std::vector<std::string>{} : std::vector{request.init}, request.goals});
 }
 
 }  // namespace

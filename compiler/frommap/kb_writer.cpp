@@ -101,9 +101,10 @@ class Writer {
       std::string start = b_.corridors.front()->name;
       if (const auto home = b_.map->robot_home())
         if (std::string place = b_.map->place_at({home->x_mm, home->y_mm}); !place.empty()) start = place;
-      out_ += fmt::format("// Write the initial state and the goals (`init {};`{}) or give them to\n"
-                          "// --from-map with --init and --goal.\n",
-                          start, b_.rooms.empty() ? "" : fmt::format(", `goal {};`", b_.rooms.back()->name));
+      out_ += fmt::format(
+          "// Write the initial state and the goals (`init {};`{}) or give them to\n"
+          "// --from-map with --init and --goal.\n",
+          start, b_.rooms.empty() ? "" : fmt::format(", `goal {};`", b_.rooms.back()->name));
     }
   }
 
@@ -129,7 +130,8 @@ class Writer {
     out_ += "\n// Close to a door: where the robot following its corridor stops for it.\n";
     rows.clear();
     for (const DoorLink& d : b_.doors) rows.push_back({n_.doors.value(d.door), n_.corridors.value(d.corridor)});
-    out_ += family({"D", "C"}, rows, {"CloseTo" + n_.doors.full_template("D") + " ≤ " + n_.corridors.full_template("C") + ";"});
+    out_ += family({"D", "C"}, rows,
+                   {"CloseTo" + n_.doors.full_template("D") + " ≤ " + n_.corridors.full_template("C") + ";"});
     for (const auto* c : b_.corridors) {
       std::vector<std::string> close;
       for (const DoorLink* d : b_.doors_of_corridor(c->name)) close.push_back(n_.close_to(d->door));
@@ -170,9 +172,10 @@ class Writer {
 
   void doors() {
     if (b_.doors.empty()) return;
-    out_ += "\n// Each door joins a corridor and a room: it can be entered and exited when it is\n"
-            "// known to be open, and sensed from either side; knowing that it is open persists\n"
-            "// through moving, knowing that it is closed does not (as in kb/office.kb).\n";
+    out_ +=
+        "\n// Each door joins a corridor and a room: it can be entered and exited when it is\n"
+        "// known to be open, and sensed from either side; knowing that it is open persists\n"
+        "// through moving, knowing that it is closed does not (as in kb/office.kb).\n";
     std::vector<Row> rows;
     for (const DoorLink& d : b_.doors) {
       out_ += fmt::format("moving {} = EnterDoor({}) cost {};\n", n_.enter(d.door), d.door, cost(enter_cost_m(d)));

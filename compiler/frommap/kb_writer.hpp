@@ -14,9 +14,9 @@
 namespace tino::frommap {
 
 struct KbText {
-  std::string map_path;             // as the user gave it, for the header comment
-  std::vector<std::string> init;    // `init` statements' concepts (at most one)
-  std::vector<std::string> goals;   // `goal` statements' concepts
+  std::string map_path;            // as the user gave it, for the header comment
+  std::vector<std::string> init;   // `init` statements' concepts (at most one)
+  std::vector<std::string> goals;  // `goal` statements' concepts
 };
 
 std::string write_kb(const Building& building, const Names& names, const KbText& text);

@@ -2,7 +2,6 @@
 // kind of mismatch, located, with did-you-mean; the map's artifacts.
 
 #include <doctest/doctest.h>
-
 #include <fmt/format.h>
 
 #include <fstream>
@@ -67,8 +66,9 @@ TEST_CASE("an unknown behavior, with did-you-mean") {
   const Checked c = check("moving FollowC1ToD4 = FolowCorridor(Corridor1, Door4);\n");
   CHECK_FALSE(c.ok);
   CHECK(contains(c.diagnostics, "error: unknown behavior `FolowCorridor`\n  --> test.kb:1:23\n"));
-  CHECK(contains(c.diagnostics, "1 | moving FollowC1ToD4 = FolowCorridor(Corridor1, Door4);\n"
-                                "  |                       ^^^^^^^^^^^^^\n"));
+  CHECK(contains(c.diagnostics,
+                 "1 | moving FollowC1ToD4 = FolowCorridor(Corridor1, Door4);\n"
+                 "  |                       ^^^^^^^^^^^^^\n"));
   CHECK(contains(c.diagnostics, "help: did you mean `FollowCorridor`?"));
 }
 
@@ -76,7 +76,8 @@ TEST_CASE("the wrong number of arguments") {
   const Checked c = check("moving EnterD4 = EnterDoor(Door4, Door8);\nmoving E = EnterDoor;\n");
   CHECK(contains(c.diagnostics, "error: `EnterDoor` takes 1 argument, but 2 are given\n  --> test.kb:1:18\n"));
   CHECK(contains(c.diagnostics, "error: `EnterDoor` takes 1 argument, but 0 are given\n  --> test.kb:2:12\n"));
-  CHECK(contains(c.diagnostics, "note: `EnterDoor(door: door)` is declared in runtime/behaviors/standard.vocabulary.json"));
+  CHECK(contains(c.diagnostics,
+                 "note: `EnterDoor(door: door)` is declared in runtime/behaviors/standard.vocabulary.json"));
 }
 
 TEST_CASE("a sensing action needs a behavior that senses, a moving action one that does not") {
@@ -85,7 +86,8 @@ TEST_CASE("a sensing action needs a behavior that senses, a moving action one th
       "moving M = SenseDoor(Door4);\n",
       false);
   CHECK_FALSE(c.ok);
-  CHECK(contains(c.diagnostics, "error: sensing action `S` is bound to `EnterDoor`, which senses nothing\n  --> test.kb:1:44\n"));
+  CHECK(contains(c.diagnostics,
+                 "error: sensing action `S` is bound to `EnterDoor`, which senses nothing\n  --> test.kb:1:44\n"));
   CHECK(contains(c.diagnostics, "note: the behaviors that sense are DetectLight, SenseDoor, SenseOpenDoor"));
   CHECK(contains(c.diagnostics, "error: moving action `M` is bound to `SenseDoor`, which is a sensing behavior\n"));
 }
@@ -100,13 +102,15 @@ TEST_CASE("with a map: an artifact it does not have, or of a kind the parameter 
   CHECK(contains(c.diagnostics, "error: `Door9` is not in the map "));
   CHECK(contains(c.diagnostics, "  --> test.kb:1:22\n"));
   CHECK(contains(c.diagnostics, "note: parameter `door` of `EnterDoor` takes a door"));
-  CHECK(contains(c.diagnostics, "error: `Room12` is a room in the map, but parameter `door` of `EnterDoor` takes a door\n"
-                                "  --> test.kb:2:22\n"));
+  CHECK(contains(c.diagnostics,
+                 "error: `Room12` is a room in the map, but parameter `door` of `EnterDoor` takes a door\n"
+                 "  --> test.kb:2:22\n"));
   // The note points at the map's line that defines Room12.
   CHECK(contains(c.diagnostics, "note: `Room12` is defined here (at "));
   CHECK(contains(c.diagnostics, fmt::format("office.map:{}:", line_of("ICON \"Room12\""))));
-  CHECK(contains(c.diagnostics, "error: `Room12` is a room in the map, but parameter `to` of `FollowCorridor` takes a door "
-                                "or a corridor\n"));
+  CHECK(contains(c.diagnostics,
+                 "error: `Room12` is a room in the map, but parameter `to` of `FollowCorridor` takes a door "
+                 "or a corridor\n"));
   CHECK_FALSE(contains(c.diagnostics, "test.kb:4:"));  // GoTo takes a place or a door
 }
 
@@ -121,12 +125,15 @@ TEST_CASE("without a map, artifacts are not looked up") {
 }
 
 TEST_CASE("an action without a binding: checked as Name() when a behavior has its name, else a warning") {
-  const Checked c = check("moving PickUp;\nmoving Wander;\nmoving EnterDoor;\nsensing PutDown senses A / NotA;\n", false);
+  const Checked c =
+      check("moving PickUp;\nmoving Wander;\nmoving EnterDoor;\nsensing PutDown senses A / NotA;\n", false);
   CHECK_FALSE(c.ok);
   CHECK_FALSE(contains(c.diagnostics, "test.kb:1:"));
-  CHECK(contains(c.diagnostics, "warning: action `Wander` has no binding, and no vocabulary has a behavior `Wander`\n"));
-  CHECK(contains(c.diagnostics, "error: action `EnterDoor` has no binding, so it runs the behavior `EnterDoor` with no "
-                                "arguments, but `EnterDoor` takes 1 argument\n"));
+  CHECK(
+      contains(c.diagnostics, "warning: action `Wander` has no binding, and no vocabulary has a behavior `Wander`\n"));
+  CHECK(contains(c.diagnostics,
+                 "error: action `EnterDoor` has no binding, so it runs the behavior `EnterDoor` with no "
+                 "arguments, but `EnterDoor` takes 1 argument\n"));
   CHECK(contains(c.diagnostics, "error: sensing action `PutDown` is bound to `PutDown`, which senses nothing\n"));
 }
 

@@ -69,10 +69,12 @@ TEST_CASE("--vocabulary: repeatable, an identical redefinition is fine, a differ
   const fs::path other = write("other.vocabulary.json", R"({"tino_vocabulary": 1, "name": "other", "behaviors": [
   {"name": "Kick", "parameters": [], "senses": false}
 ]})");
-  const auto run = tinoc("kb/robocup.kb --check --vocabulary kb/robocup.vocabulary.json --vocabulary " + other.string());
+  const auto run =
+      tinoc("kb/robocup.kb --check --vocabulary kb/robocup.vocabulary.json --vocabulary " + other.string());
   CHECK(run.code == 1);
-  CHECK(contains(run.output, "error: bad vocabulary manifest: behavior `Kick` is declared as `Kick()` here but as "
-                             "`Kick(direction: none)` in kb/robocup.vocabulary.json\n"));
+  CHECK(contains(run.output,
+                 "error: bad vocabulary manifest: behavior `Kick` is declared as `Kick()` here but as "
+                 "`Kick(direction: none)` in kb/robocup.vocabulary.json\n"));
   CHECK(contains(run.output, "other.vocabulary.json:2:12\n"));
 }
 
@@ -88,7 +90,8 @@ TEST_CASE("a bad manifest is a located error") {
 ]})");
   run = tinoc("kb/office.kb --check --vocabulary " + kind.string());
   CHECK(run.code == 1);
-  CHECK(contains(run.output, "error: bad vocabulary manifest: unknown kind `rom` for parameter `at` of behavior `Wave`"));
+  CHECK(
+      contains(run.output, "error: bad vocabulary manifest: unknown kind `rom` for parameter `at` of behavior `Wave`"));
   CHECK(contains(run.output, "kind.vocabulary.json:2:60\n"));
   CHECK(contains(run.output, "^^^^^"));
 
@@ -98,7 +101,8 @@ TEST_CASE("a bad manifest is a located error") {
 }
 
 TEST_CASE("--map: a map that does not load is a located error") {
-  const fs::path map = write("bad.map", "2D-Map\nCairn: TinoDoor 0 0 0 \"joins=Corridor1,Nowhere\" ICON \"Door1\" 0 0 900 0\n");
+  const fs::path map =
+      write("bad.map", "2D-Map\nCairn: TinoDoor 0 0 0 \"joins=Corridor1,Nowhere\" ICON \"Door1\" 0 0 900 0\n");
   const auto run = tinoc("kb/office.kb --check --map " + map.string());
   CHECK(run.code == 1);
   CHECK(contains(run.output, "bad.map:2:1\n"));

@@ -50,7 +50,8 @@ TEST_CASE("the embedded standard vocabulary is the committed manifest") {
   REQUIRE(vocabulary.find("SenseDoor"));
   CHECK(vocabulary.find("SenseDoor")->senses);
   // What the thesis KBs bind: surveillance and mail need these.
-  for (const char* name : {"DetectLight", "PickUp", "PutDown", "EnterDoor", "ExitDoor", "GoTo"}) CHECK(vocabulary.find(name));
+  for (const char* name : {"DetectLight", "PickUp", "PutDown", "EnterDoor", "ExitDoor", "GoTo"})
+    CHECK(vocabulary.find(name));
 }
 
 TEST_CASE("a parameter accepts any of its kinds, and place is a corridor or a room") {
@@ -66,7 +67,7 @@ TEST_CASE("a parameter accepts any of its kinds, and place is a corridor or a ro
 }
 
 TEST_CASE("bad manifests are refused with the reason") {
-  CHECK(refusal("{\"tino_vocabulary\": 1,") .find("invalid JSON") == 0);
+  CHECK(refusal("{\"tino_vocabulary\": 1,").find("invalid JSON") == 0);
   CHECK(refusal("[]") == "a vocabulary manifest is a JSON object");
   CHECK(refusal(R"({"tino_vocabulary": 2, "name": "x", "behaviors": []})") ==
         "`tino_vocabulary` is 2, but tinoc reads version 1");
@@ -74,8 +75,9 @@ TEST_CASE("bad manifests are refused with the reason") {
   CHECK(refusal(manifest_with(R"({"name": "Kick", "parameters": [], "senses": false, "colour": "red"})")) ==
         "unknown field `colour` in a behavior (its fields: name, parameters, senses, description)");
   CHECK(refusal(manifest_with(R"({"name": "Kick", "parameters": []})")) == "a behavior has no `senses`");
-  CHECK(refusal(manifest_with(R"({"name": "Kick", "parameters": [{"name": "d", "kinds": ["dor"]}], "senses": false})")) ==
-        "unknown kind `dor` for parameter `d` of behavior `Kick` (kinds: corridor, door, room, place, none)");
+  CHECK(
+      refusal(manifest_with(R"({"name": "Kick", "parameters": [{"name": "d", "kinds": ["dor"]}], "senses": false})")) ==
+      "unknown kind `dor` for parameter `d` of behavior `Kick` (kinds: corridor, door, room, place, none)");
   CHECK(refusal(manifest_with(R"({"name": "Kick", "parameters": [{"name": "d", "kinds": []}], "senses": false})")) ==
         "`kinds` of parameter `d` of behavior `Kick` must be a non-empty array of kinds");
   CHECK(refusal(manifest_with(R"({"name": "Kick", "parameters": [{"name": "d", "kinds": ["none"]},
@@ -91,7 +93,8 @@ TEST_CASE("bad manifests are refused with the reason") {
 }
 
 TEST_CASE("an error points into the manifest's text") {
-  const std::string text = manifest_with(R"({"name": "Kick", "parameters": [{"name": "d", "kinds": ["dor"]}], "senses": false})");
+  const std::string text =
+      manifest_with(R"({"name": "Kick", "parameters": [{"name": "d", "kinds": ["dor"]}], "senses": false})");
   try {
     parse_manifest(text, "test.json");
     FAIL("accepted");
@@ -114,18 +117,21 @@ TEST_CASE("manifests merge: an identical redefinition is allowed, a different on
   Vocabulary vocabulary;
   vocabulary.add(parse_manifest(standard_vocabulary_json(), "standard"));
   // The same behavior again, with its own description: the same signature.
-  vocabulary.add(parse_manifest(manifest_with(R"({"name": "EnterDoor", "parameters": [{"name": "door", "kinds": ["door"]}],
+  vocabulary.add(
+      parse_manifest(manifest_with(R"({"name": "EnterDoor", "parameters": [{"name": "door", "kinds": ["door"]}],
                                                   "senses": false, "description": "through the door"})"),
-                                "mine.json"));
+                     "mine.json"));
   CHECK(vocabulary.find("EnterDoor")->manifest == "standard");
   try {
-    vocabulary.add(parse_manifest(manifest_with(R"({"name": "EnterDoor", "parameters": [{"name": "door", "kinds": ["room"]}],
+    vocabulary.add(
+        parse_manifest(manifest_with(R"({"name": "EnterDoor", "parameters": [{"name": "door", "kinds": ["room"]}],
                                                     "senses": false})"),
-                                  "other.json"));
+                       "other.json"));
     FAIL("accepted");
   } catch (const VocabularyError& error) {
-    CHECK(std::string(error.what()) ==
-          "behavior `EnterDoor` is declared as `EnterDoor(door: room)` here but as `EnterDoor(door: door)` in standard");
+    CHECK(
+        std::string(error.what()) ==
+        "behavior `EnterDoor` is declared as `EnterDoor(door: room)` here but as `EnterDoor(door: door)` in standard");
     CHECK(error.behavior() == "EnterDoor");
   }
 }

@@ -3,7 +3,6 @@
 // room's two doors in the parts of Door4 and Door8.
 
 #include <doctest/doctest.h>
-
 #include <fmt/format.h>
 
 #include <regex>
@@ -41,7 +40,10 @@ TEST_CASE("a generated building of 100 rooms compiles and plans") {
   CHECK(count(plan, "SenseOpenDoor") == 2);
   CHECK(count(plan, "EnterD") == 2);
   std::smatch doors;
-  REQUIRE(std::regex_search(plan, doors, std::regex(R"(SenseOpenDoor(\d+)\n  if OpenDoor\1\n    EnterD\1\n    SUCCESS\n  else ClosedDoor\1\n(    Follow\w+\n)+    SenseOpenDoor(\d+)\n    if OpenDoor\3\n      EnterD\3\n)")));
+  REQUIRE(std::regex_search(
+      plan, doors,
+      std::regex(
+          R"(SenseOpenDoor(\d+)\n  if OpenDoor\1\n    EnterD\1\n    SUCCESS\n  else ClosedDoor\1\n(    Follow\w+\n)+    SenseOpenDoor(\d+)\n    if OpenDoor\3\n      EnterD\3\n)")));
   CHECK(doors[1] != doors[3]);
   CHECK(contains(run.output, "success probability: 0.75\n"));
   CHECK(contains(run.output, "99 of 101 sensed propositions irrelevant to the goal"));
@@ -55,8 +57,8 @@ TEST_CASE("small generated buildings: every size from 1 to 7 rooms gives a KB th
     const auto kb = scratch(fmt::format("ring{}.kb", rooms));
     const auto written = tinoc("--from-map " + map.string() + " -o " + kb.string());
     REQUIRE_MESSAGE(written.code == 0, written.output);
-    const auto run = tinoc(kb.string() + " --map " + map.string() + " --init " + building.start_corridor +
-                           " --goal " + building.far_room + " -o " + scratch(fmt::format("ring{}-out", rooms)).string());
+    const auto run = tinoc(kb.string() + " --map " + map.string() + " --init " + building.start_corridor + " --goal " +
+                           building.far_room + " -o " + scratch(fmt::format("ring{}-out", rooms)).string());
     CHECK_MESSAGE(run.code == 0, run.output);
   }
 }

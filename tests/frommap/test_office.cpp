@@ -2,7 +2,6 @@
 // writes by hand (kb/office.kb) and the same Room12 plan, costs in metres.
 
 #include <doctest/doctest.h>
-
 #include <fmt/format.h>
 
 #include "frommap_helpers.hpp"
@@ -23,9 +22,10 @@ TEST_CASE("from kb/office.map: a KB whose Room12 plan is the thesis's, action fo
   CHECK(plan_listing(ours.output) == plan_listing(thesis.output));
   // Section 8.1.4's listing: sense Door4; enter, or go round by Corridor5 and
   // Corridor7 to Door8, sense it and enter.
-  CHECK(contains(plan_listing(ours.output), "  FollowC1ToD4\n  SenseOpenDoor4\n  if OpenDoor4\n    EnterD4\n    SUCCESS\n"
-                                            "  else ClosedDoor4\n    FollowC1ToC5\n    FollowC5ToC7\n    FollowC7ToD8\n"
-                                            "    SenseOpenDoor8\n    if OpenDoor8\n      EnterD8\n"));
+  CHECK(contains(plan_listing(ours.output),
+                 "  FollowC1ToD4\n  SenseOpenDoor4\n  if OpenDoor4\n    EnterD4\n    SUCCESS\n"
+                 "  else ClosedDoor4\n    FollowC1ToC5\n    FollowC5ToC7\n    FollowC7ToD8\n"
+                 "    SenseOpenDoor8\n    if OpenDoor8\n      EnterD8\n"));
   CHECK(contains(ours.output, "success probability: 0.75\n"));
 }
 
@@ -37,8 +37,9 @@ TEST_CASE("the office KB: the concepts, moves and bindings of kb/office.kb, in f
   CHECK(contains(kb, "for D, C in (2, 1), (3, 1), (4, 1), (6, 5), (8, 7) {\n  CloseToDoor$D ≤ Corridor$C;\n}\n"));
   CHECK(contains(kb, "disjoint CloseToDoor2, CloseToDoor3, CloseToDoor4;\n"));
   // Junctions: Corridor5 meets Corridor1 and Corridor7; Corridor1 and Corridor7 do not meet.
-  CHECK(contains(kb, "for A, B in (1, 5), (5, 1), (5, 7), (7, 5) {\n"
-                     "  Corridor$A ↦ ∃ₖ FollowC${A}ToC$B ⊓ ∀FollowC${A}ToC$B.Corridor$B;\n}\n"));
+  CHECK(contains(kb,
+                 "for A, B in (1, 5), (5, 1), (5, 7), (7, 5) {\n"
+                 "  Corridor$A ↦ ∃ₖ FollowC${A}ToC$B ⊓ ∀FollowC${A}ToC$B.Corridor$B;\n}\n"));
   CHECK(contains(kb, "moving FollowC1ToD4 = FollowCorridor(Corridor1, Door4) cost "));
   CHECK(contains(kb, "  sensing SenseOpenDoor$D senses OpenDoor$D / ClosedDoor$D = SenseDoor(Door$D) cost 0;\n"));
   CHECK(contains(kb, "  sense SenseOpenDoor$D when CloseToDoor$D;\n  sense SenseOpenDoor$D when Room$R;\n"));
@@ -74,7 +75,8 @@ TEST_CASE("costs are path lengths in metres") {
 
   // The plan's cost in a world is the sum of its steps' costs.
   const auto kb = write_text("office-costs.kb", run.output);
-  const auto plan = tinoc(kb.string() + " --init Corridor1 --goal Room12 --validate -o " + scratch("costs-out").string());
+  const auto plan =
+      tinoc(kb.string() + " --init Corridor1 --goal Room12 --validate -o " + scratch("costs-out").string());
   REQUIRE(plan.code == 0);
   CHECK(contains(plan.output, fmt::format("SUCCESS cost {}", cost_of("FollowC1ToD4") + cost_of("EnterD4"))));
 }
