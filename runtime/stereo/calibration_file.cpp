@@ -87,8 +87,11 @@ std::string to_json(const StereoCalibration& c) {
         {"mount", {{"x_m", g.mount_x}, {"y_m", g.mount_y}, {"pan_rad", g.mount_pan}}}}},
       {"pipeline",
        {{"levels", levels},
-        {"low_threshold_px", c.pipeline.low_threshold},
-        {"mid_threshold_px", c.pipeline.mid_threshold},
+        {"fusion", c.pipeline.fusion.rule == FusionRule::consistency ? "consistency" : "thresholds"},
+        {"fine_agreement_px", c.pipeline.fusion.fine_agreement},
+        {"coarse_agreement_px", c.pipeline.fusion.coarse_agreement},
+        {"low_threshold_px", c.pipeline.fusion.low_threshold},
+        {"mid_threshold_px", c.pipeline.fusion.mid_threshold},
         {"line_rows", c.pipeline.line_rows},
         {"band_rows", c.pipeline.band_rows},
         {"texture_threshold", c.pipeline.texture_threshold},
@@ -144,13 +147,14 @@ StereoCalibration calibration_from_json(const std::string& input) {
     c.pipeline.levels[i].num_disparities = integer(levels[i], "num_disparities", where);
     c.pipeline.levels[i].block_size = integer(levels[i], "block_size", where);
   }
-  c.pipeline.low_threshold = static_cast<float>(number(p, "low_threshold_px", "pipeline."));
-  c.pipeline.mid_threshold = static_cast<float>(number(p, "mid_threshold_px", "pipeline."));
+  c.pipeline.fusion.low_threshold = static_cast<float>(number(p, "low_threshold_px", "pipeline."));
+  c.pipeline.fusion.mid_threshold = static_cast<float>(number(p, "mid_threshold_px", "pipeline."));
   c.pipeline.line_rows = integer(p, "line_rows", "pipeline.");
   c.pipeline.band_rows = integer(p, "band_rows", "pipeline.");
   c.pipeline.texture_threshold = integer(p, "texture_threshold", "pipeline.");
   c.pipeline.uniqueness_ratio = integer(p, "uniqueness_ratio", "pipeline.");
-  // Optional (absent in files written before they existed): the defaults of MultiresParams.
+  // Optional (absent in files written before they existed): the defaults of MultiresParams,
+  // so an older file gets the consistency fusion with its own levels.
   if (p.contains("matcher")) {
     const std::string m = text(p, "matcher", "pipeline.");
     if (m == "sad")
@@ -160,6 +164,20 @@ StereoCalibration calibration_from_json(const std::string& input) {
     else
       throw std::runtime_error(fmt::format("calibration: 'pipeline.matcher' is '{}', not 'stereo_bm' or 'sad'", m));
   }
+  if (p.contains("fusion")) {
+    const std::string rule = text(p, "fusion", "pipeline.");
+    if (rule == "consistency")
+      c.pipeline.fusion.rule = FusionRule::consistency;
+    else if (rule == "thresholds")
+      c.pipeline.fusion.rule = FusionRule::thresholds;
+    else
+      throw std::runtime_error(
+          fmt::format("calibration: 'pipeline.fusion' is '{}', not 'consistency' or 'thresholds'", rule));
+  }
+  if (p.contains("fine_agreement_px"))
+    c.pipeline.fusion.fine_agreement = static_cast<float>(number(p, "fine_agreement_px", "pipeline."));
+  if (p.contains("coarse_agreement_px"))
+    c.pipeline.fusion.coarse_agreement = static_cast<float>(number(p, "coarse_agreement_px", "pipeline."));
   if (p.contains("reject_range_end")) {
     if (!p.at("reject_range_end").is_boolean())
       throw std::runtime_error("calibration: 'pipeline.reject_range_end' must be true or false");

@@ -25,11 +25,23 @@ void MultiresParams::validate() const {
         throw std::invalid_argument(fmt::format(
             "level {}: the SAD matcher takes up to 64 disparities and blocks up to 21 (got {} and {})", i,
             levels[i].num_disparities, levels[i].block_size));
-  if (!(low_threshold > mid_threshold) || mid_threshold < 0)
-    throw std::invalid_argument(fmt::format(
-        "fusion thresholds must satisfy low ({}) > mid ({}) >= 0", low_threshold, mid_threshold));
+  fusion.validate();
   if (line_rows < 1) throw std::invalid_argument("line_rows must be at least 1");
   if (band_rows < 0) throw std::invalid_argument("band_rows must be >= 0");
+}
+
+int MultiresParams::largest_disparity() const {
+  int reach = 0;
+  for (std::size_t k = 0; k < levels.size(); ++k) reach = std::max(reach, levels[k].num_disparities << k);
+  return reach;
+}
+
+int MultiresParams::smallest_width() const {
+  // Each level's image must hold its search range plus a block.
+  int width = 0;
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    width = std::max(width, (levels[k].num_disparities + levels[k].block_size) << k);
+  return (width + 3) / 4 * 4;
 }
 
 namespace {
@@ -91,48 +103,13 @@ cv::Mat match_disparities(const cv::Mat& left, const cv::Mat& right, const Level
 
 namespace {
 
-// Expands a map of width w/factor to width w by column replication and scales
-// its disparities to full-width pixels; NaN stays NaN.
-void expand(const cv::Mat& map, int factor, int full_width, cv::Mat& out) {
-  cv::resize(map, out, cv::Size(full_width, map.rows), 0, 0, cv::INTER_NEAREST);
-  out *= static_cast<double>(factor);  // NaN * factor stays NaN
-}
-
 // Halves the width by averaging column pairs (bilinear at an exact factor of 2
 // samples midway between two columns, which is that average).
 void halve_width(const cv::Mat& img, cv::Mat& out) {
   cv::resize(img, out, cv::Size(img.cols / 2, img.rows), 0, 0, cv::INTER_LINEAR);
 }
 
-void fuse_into(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter, float low_threshold,
-               float mid_threshold, cv::Mat& out) {
-  CV_Assert(full.size() == half.size() && full.size() == quarter.size());
-  out.create(full.size(), CV_32F);
-  for (int r = 0; r < full.rows; ++r) {
-    const auto* f = full.ptr<float>(r);
-    const auto* h = half.ptr<float>(r);
-    const auto* q = quarter.ptr<float>(r);
-    auto* o = out.ptr<float>(r);
-    for (int c = 0; c < full.cols; ++c) {
-      // NaN compares false, so an invalid coarse value falls through to the finer level.
-      if (q[c] > low_threshold)
-        o[c] = q[c];
-      else if (h[c] > mid_threshold)
-        o[c] = h[c];
-      else
-        o[c] = f[c];
-    }
-  }
-}
-
 }  // namespace
-
-cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter,
-                         float low_threshold, float mid_threshold) {
-  cv::Mat out;
-  fuse_into(full, half, quarter, low_threshold, mid_threshold, out);
-  return out;
-}
 
 DisparityLine sample_line(const cv::Mat& map, int rows) {
   DisparityLine line;
@@ -182,7 +159,7 @@ void MultiresStereo::compute_into(const cv::Mat& left_in, const cv::Mat& right_i
                                             right_in.rows));
   if (left_in.type() != CV_8UC1 || right_in.type() != CV_8UC1)
     throw std::invalid_argument("stereo images must be 8-bit grey");
-  const int needed = 4 * (params_.levels[2].num_disparities + params_.levels[2].block_size);
+  const int needed = params_.smallest_width();
   if (left_in.cols < needed || left_in.cols % 4 != 0)
     throw std::invalid_argument(fmt::format(
         "image width {} must be a multiple of 4 and at least {} for these levels", left_in.cols,
@@ -201,17 +178,11 @@ void MultiresStereo::compute_into(const cv::Mat& left_in, const cv::Mat& right_i
       halve_width(left_levels_[level - 1], left_levels_[level]);
       halve_width(right_levels_[level - 1], right_levels_[level]);
     }
-    auto& full_map = result.level_maps[level];
-    if (level == 0) {
-      matchers_[0].compute(left_levels_[0], right_levels_[0], full_map);
-    } else {
-      matchers_[level].compute(left_levels_[level], right_levels_[level], level_disparity_[level]);
-      expand(level_disparity_[level], 1 << level, left.cols, full_map);
-    }
-    result.level_lines[level] = sample_line(full_map, params_.line_rows);
+    matchers_[level].compute(left_levels_[level], right_levels_[level], result.level_maps[level]);
   }
-  fuse_into(result.level_maps[0], result.level_maps[1], result.level_maps[2], params_.low_threshold,
-            params_.mid_threshold, result.fused);
+  fuse_levels(result.level_maps,
+              {params_.levels[0].num_disparities, params_.levels[1].num_disparities, params_.levels[2].num_disparities},
+              params_.fusion, result.fused);
   result.fused_line = sample_line(result.fused, params_.line_rows);
 }
 

@@ -1,13 +1,15 @@
 #pragma once
 // The multiresolution correspondence of section 7.2: the same block matcher
-// (cv::StereoBM, Konolige's SAD matcher) runs on the full-, half- and
-// quarter-width pairs; the maps are expanded back to full width and fused by
-// two disparity thresholds (low resolution for near objects, high for far ones).
+// (cv::StereoBM, Konolige's SAD matcher, or our SadBlockMatcher) runs on the
+// full-, half- and quarter-width pairs, and the three maps are fused into one
+// full-width map (fusion.hpp: by consistency across the levels, or by the
+// thesis's two thresholds).
 #include <array>
 #include <optional>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core.hpp>
 
+#include "stereo/fusion.hpp"
 #include "stereo/sad_matcher.hpp"
 #include "stereo/types.hpp"
 
@@ -22,16 +24,15 @@ struct LevelParams {
 
 struct MultiresParams {
   /// Levels 0 (full width), 1 (half width), 2 (quarter width). The thesis used
-  /// 24/16/16; 24 is not a multiple of 16, so the default is 16/16/16: each
-  /// level doubles the reach of the previous one and the quarter level reaches
-  /// 64 full-width pixels, as the thesis's 80x60x16 map did.
-  std::array<LevelParams, 3> levels{};
-  /// Fusion: accept the quarter-width disparity when it exceeds low_threshold,
-  /// else the half-width one when it exceeds mid_threshold, else the full-width
-  /// one (all in full-width pixels). Defaults sit just below the largest
-  /// disparity each finer level can report (32 and 16).
-  float low_threshold = 30.0f;
-  float mid_threshold = 15.0f;
+  /// 24/16/16; StereoBM takes multiples of 16 only. The default 16/32/16 lets
+  /// the half level reach as far as the quarter one (64 full-width pixels, the
+  /// thesis's nearest range), so that a near value can be confirmed by two
+  /// levels (fusion.hpp); the quarter level's larger block (11, 44 full-width
+  /// columns) makes its values steadier where it is the only one to agree with.
+  /// Chosen on aloe by the criteria of issue 11 (docs/stereo.md), at no cost in
+  /// time against 16/16/16: the per-pixel part of a SIMD matcher dominates.
+  std::array<LevelParams, 3> levels{{{16, 9}, {32, 9}, {16, 11}}};
+  FusionParams fusion{};
   /// Rows of the fused map sampled into the disparity line (median of the
   /// valid values per column around the middle row; 1 = the thesis's single line).
   int line_rows = 5;
@@ -55,18 +56,20 @@ struct MultiresParams {
   enum class Matcher { stereo_bm, sad };
   Matcher matcher = Matcher::sad;
 
-  /// Largest disparity (full-width pixels) the pyramid can report.
-  int largest_disparity() const { return levels[2].num_disparities * 4; }
+  /// Largest search range (full-width pixels) of the levels: the nearest range the pyramid sees.
+  int largest_disparity() const;
+  /// Narrowest image (a multiple of 4) every level can match.
+  int smallest_width() const;
   /// Throws std::invalid_argument with a readable reason when StereoBM would refuse them.
   void validate() const;
 };
 
 struct MultiresResult {
-  /// Disparity maps at full width, in full-width pixels (CV_32F, NaN = invalid):
-  /// level 0, 1, 2 and the fused one.
+  /// Each level's map at its own resolution (width w / 2^k) in its own pixels
+  /// (CV_32F, NaN = invalid); to_full_width (fusion.hpp) expands one.
   std::array<cv::Mat, 3> level_maps;
+  /// The fused map, w wide, in full-width pixels, and its disparity line.
   cv::Mat fused;
-  std::array<DisparityLine, 3> level_lines;
   DisparityLine fused_line;
 };
 
@@ -74,10 +77,6 @@ struct MultiresResult {
 /// (pixels, NaN = invalid). Used for the levels and for the single wide-range reference.
 cv::Mat match_stereo_bm(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
                         const MultiresParams& common);
-
-/// Per-pixel fusion by the two thresholds; works on maps and on 1-row lines.
-cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter,
-                         float low_threshold, float mid_threshold);
 
 /// Median of the valid values of `rows` rows around the middle, per column.
 DisparityLine sample_line(const cv::Mat& disparity_map, int rows);
@@ -117,7 +116,7 @@ class MultiresStereo {
  private:
   MultiresParams params_;
   std::array<BlockMatcher, 3> matchers_;
-  std::array<cv::Mat, 3> left_levels_, right_levels_, level_disparity_;
+  std::array<cv::Mat, 3> left_levels_, right_levels_;
 };
 
 }  // namespace tino::stereo

@@ -40,9 +40,13 @@ TEST_CASE("multires parameters refuse what StereoBM would refuse") {
   p.levels[1].num_disparities = 24;  // the thesis's value: not a multiple of 16
   CHECK_THROWS_AS(MultiresStereo{p}, std::invalid_argument);
   MultiresParams q;
-  q.low_threshold = 10;
-  q.mid_threshold = 20;
+  q.fusion.rule = FusionRule::thresholds;
+  q.fusion.low_threshold = 10;
+  q.fusion.mid_threshold = 20;
   CHECK_THROWS_AS(MultiresStereo{q}, std::invalid_argument);
+  MultiresParams r;
+  r.fusion.coarse_agreement = -1;
+  CHECK_THROWS_AS(MultiresStereo{r}, std::invalid_argument);
   MultiresStereo ok{};
   CHECK_THROWS_AS(ok.compute(cv::Mat(120, 320, CV_8U), cv::Mat(100, 320, CV_8U)), std::invalid_argument);
   CHECK_THROWS_AS(ok.compute(cv::Mat(120, 96, CV_8U), cv::Mat(120, 96, CV_8U)), std::invalid_argument);  // < 4 x (16 + 9)
@@ -100,6 +104,20 @@ TEST_CASE("calibration file round-trips and names what is wrong") {
   std::string bad_matcher = to_json(c);
   bad_matcher.replace(bad_matcher.find("\"sad\""), 5, "\"sgbm\"");
   CHECK(message(bad_matcher).find("pipeline.matcher") != std::string::npos);
+
+  // The fusion rule and its agreements round-trip, and are optional.
+  StereoCalibration thesis = c;
+  thesis.pipeline.fusion.rule = FusionRule::thresholds;
+  thesis.pipeline.fusion.coarse_agreement = 3.0f;
+  const StereoCalibration thesis_back = calibration_from_json(to_json(thesis));
+  CHECK(thesis_back.pipeline.fusion.rule == FusionRule::thresholds);
+  CHECK(thesis_back.pipeline.fusion.coarse_agreement == doctest::Approx(3.0));
+  std::string no_fusion = to_json(thesis);
+  no_fusion.replace(no_fusion.find("\"fusion\""), 8, "\"fusiox\"");
+  CHECK(calibration_from_json(no_fusion).pipeline.fusion.rule == FusionRule::consistency);
+  std::string bad_fusion = to_json(thesis);
+  bad_fusion.replace(bad_fusion.find("\"thresholds\""), 12, "\"median\"");
+  CHECK(message(bad_fusion).find("pipeline.fusion") != std::string::npos);
 }
 
 TEST_CASE("frame sources: file patterns and malformed specs") {
