@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fmt/format.h>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -45,6 +46,36 @@ float threshold_value(float f, float h, float q, const FusionParams& p) {
   return f;
 }
 
+// The same two rules on 4 columns at once, branch free: the rules are applied
+// from the last to the first, each overriding the value chosen so far.
+struct VectorRule {
+  cv::v_float32x4 top_full, top_half, fine, coarse, low, mid, none;
+
+  explicit VectorRule(Tops top, const FusionParams& p)
+      : top_full(cv::v_setall_f32(top.full)),
+        top_half(cv::v_setall_f32(top.half)),
+        fine(cv::v_setall_f32(p.fine_agreement)),
+        coarse(cv::v_setall_f32(p.coarse_agreement)),
+        low(cv::v_setall_f32(p.low_threshold)),
+        mid(cv::v_setall_f32(p.mid_threshold)),
+        none(cv::v_setall_f32(kInvalid)) {}
+
+  cv::v_float32x4 consistent(cv::v_float32x4 f, cv::v_float32x4 h, cv::v_float32x4 q) const {
+    const cv::v_float32x4 h_none = h != h, q_none = q != q;  // NaN
+    const cv::v_float32x4 f_inside = f < top_full;
+    const cv::v_float32x4 hq = cv::v_absdiff(h, q) <= coarse;
+    cv::v_float32x4 v = cv::v_select(h_none & q_none, f, none);
+    v = cv::v_select(q_none & (h >= top_full), h, v);
+    v = cv::v_select(hq, q, v);
+    v = cv::v_select(f_inside & (cv::v_absdiff(f, q) <= coarse), f, v);
+    v = cv::v_select((h < top_half) & hq, h, v);
+    return cv::v_select(f_inside & (cv::v_absdiff(f, h) <= fine), f, v);
+  }
+  cv::v_float32x4 thresholds(cv::v_float32x4 f, cv::v_float32x4 h, cv::v_float32x4 q) const {
+    return cv::v_select(q > low, q, cv::v_select(h > mid, h, f));
+  }
+};
+
 }  // namespace
 
 void fuse_levels(const std::array<cv::Mat, 3>& levels, const std::array<int, 3>& num_disparities,
@@ -58,16 +89,36 @@ void fuse_levels(const std::array<cv::Mat, 3>& levels, const std::array<int, 3>&
     throw std::invalid_argument(fmt::format("fusion: level widths {}, {}, {} are not w, w/2, w/4 of a multiple of 4",
                                             w, half.cols, quarter.cols));
   const Tops top{static_cast<float>(num_disparities[0] - 1), 2.0f * static_cast<float>(num_disparities[1] - 1)};
+  const bool consistency = params.rule == FusionRule::consistency;
+  const VectorRule rule(top, params);
+  const cv::v_float32x4 two = cv::v_setall_f32(2.0f), four = cv::v_setall_f32(4.0f);
   out.create(full.size(), CV_32F);
   for (int r = 0; r < full.rows; ++r) {
     const float* fr = full.ptr<float>(r);
     const float* hr = half.ptr<float>(r);
     const float* qr = quarter.ptr<float>(r);
     float* o = out.ptr<float>(r);
-    for (int c = 0; c < w; ++c) {
+    int c = 0;
+    // 16 full-width columns = 8 half-width = 4 quarter-width: replicate the
+    // coarse values in registers (zip with themselves) instead of expanding maps.
+    for (; c + 16 <= w; c += 16) {
+      cv::v_float32x4 q01, q23, q[4], h03, h47, h[4];
+      const cv::v_float32x4 qv = cv::v_load(qr + c / 4) * four;
+      cv::v_zip(qv, qv, q01, q23);
+      cv::v_zip(q01, q01, q[0], q[1]);
+      cv::v_zip(q23, q23, q[2], q[3]);
+      h03 = cv::v_load(hr + c / 2) * two;
+      h47 = cv::v_load(hr + c / 2 + 4) * two;
+      cv::v_zip(h03, h03, h[0], h[1]);
+      cv::v_zip(h47, h47, h[2], h[3]);
+      for (int k = 0; k < 4; ++k) {
+        const cv::v_float32x4 f = cv::v_load(fr + c + 4 * k);
+        cv::v_store(o + c + 4 * k, consistency ? rule.consistent(f, h[k], q[k]) : rule.thresholds(f, h[k], q[k]));
+      }
+    }
+    for (; c < w; ++c) {
       const float f = fr[c], h = 2.0f * hr[c / 2], q = 4.0f * qr[c / 4];  // NaN * k stays NaN
-      o[c] = params.rule == FusionRule::consistency ? consistent_value(f, h, q, top, params)
-                                                    : threshold_value(f, h, q, params);
+      o[c] = consistency ? consistent_value(f, h, q, top, params) : threshold_value(f, h, q, params);
     }
   }
 }

@@ -78,6 +78,10 @@ struct MultiresResult {
 cv::Mat match_stereo_bm(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
                         const MultiresParams& common);
 
+/// The pyramid's step: the width halved by averaging column pairs (rounded up,
+/// as cv::resize INTER_LINEAR at a factor of 2), rows kept. CV_8UC1 of an even width.
+void halve_width(const cv::Mat& image, cv::Mat& out);
+
 /// Median of the valid values of `rows` rows around the middle, per column.
 DisparityLine sample_line(const cv::Mat& disparity_map, int rows);
 

@@ -1,7 +1,7 @@
 find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs)
 
 tino_add_test(test_stereo_multires
-  SOURCES test_main.cpp test_multires_aloe.cpp test_pipeline_units.cpp test_sad_matcher.cpp
+  SOURCES test_main.cpp test_multires_aloe.cpp test_pipeline_units.cpp test_sad_matcher.cpp test_fusion.cpp
   LIBS tino_stereo fmt::fmt
   LABELS stereo)
 
