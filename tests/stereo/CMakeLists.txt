@@ -18,3 +18,10 @@ tino_add_test(test_stereo_synthetic
 tino_add_fuzzer(fuzz_stereo_calibration
   SOURCES fuzz_stereo_calibration.cpp
   LIBS tino_stereo)
+
+tino_add_test(test_tino_stereo
+  SOURCES test_main.cpp test_tino_stereo.cpp
+  LIBS tino_stereo fmt::fmt
+  LABELS stereo)
+add_dependencies(test_tino_stereo tino-stereo)
+target_compile_definitions(test_tino_stereo PRIVATE TINO_STEREO_PATH="$<TARGET_FILE:tino-stereo>")
