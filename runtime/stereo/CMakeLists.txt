@@ -2,6 +2,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc calib3d imgcodecs videoio)
 find_package(nlohmann_json REQUIRED)
 add_library(tino_stereo
   multires.cpp
+  fixed_point.cpp
   fusion.cpp
   disparity_score.cpp
   sad_matcher.cpp

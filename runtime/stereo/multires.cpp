@@ -6,6 +6,9 @@
 #include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <vector>
+
+#include "stereo/fixed_point.hpp"
 
 namespace tino::stereo {
 
@@ -56,22 +59,13 @@ cv::Ptr<cv::StereoBM> make_bm(const LevelParams& level, const MultiresParams& co
   return bm;
 }
 
-// StereoBM returns 16x fixed point; anything below minDisparity (0) is "no match".
-void to_float_disparity(const cv::Mat& raw, cv::Mat& out) {
-  out.create(raw.size(), CV_32F);
-  for (int r = 0; r < raw.rows; ++r) {
-    const auto* src = raw.ptr<short>(r);
-    auto* dst = out.ptr<float>(r);
-    for (int c = 0; c < raw.cols; ++c) dst[c] = src[c] < 0 ? kInvalid : src[c] / 16.0f;
-  }
-}
 }  // namespace
 
 cv::Mat match_stereo_bm(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
                         const MultiresParams& common) {
   cv::Mat raw, out;
   make_bm(level, common)->compute(left, right, raw);
-  to_float_disparity(raw, out);
+  fixed_point_to_pixels(raw, out);
   return out;
 }
 
@@ -92,7 +86,7 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& o
   }
   bm_->compute(left, right, raw_);
   if (range_end_raw_ >= 0) raw_.setTo(-16, raw_ == range_end_raw_);
-  to_float_disparity(raw_, out);
+  fixed_point_to_pixels(raw_, out);
 }
 
 cv::Mat match_disparities(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
@@ -131,18 +125,25 @@ DisparityLine sample_line(const cv::Mat& map, int rows) {
   line.disparity.assign(map.cols, kInvalid);
   const int r0 = std::max(0, map.rows / 2 - rows / 2);
   const int r1 = std::min(map.rows, r0 + rows);
-  std::vector<const float*> row_ptrs;
-  for (int r = r0; r < r1; ++r) row_ptrs.push_back(map.ptr<float>(r));
-  std::vector<float> values(row_ptrs.size());
+  const std::size_t n_rows = static_cast<std::size_t>(std::max(0, r1 - r0));
+  // A handful of rows: their values fit on the stack, and an insertion sort
+  // beats nth_element and its allocations (this runs once per frame per column).
+  constexpr std::size_t kStackRows = 16;
+  std::array<float, kStackRows> stack_values{};
+  std::vector<float> heap_values(n_rows > kStackRows ? n_rows : 0);
+  float* values = n_rows > kStackRows ? heap_values.data() : stack_values.data();
   for (int c = 0; c < map.cols; ++c) {
     std::size_t n = 0;
-    for (const float* row : row_ptrs)
-      if (is_valid(row[c])) values[n++] = row[c];
+    for (int r = r0; r < r1; ++r) {
+      const float v = map.ptr<float>(r)[c];
+      if (!is_valid(v)) continue;
+      std::size_t i = n++;
+      for (; i > 0 && values[i - 1] > v; --i) values[i] = values[i - 1];
+      values[i] = v;
+    }
     // A majority of the rows must agree on a match, so one stray row does not make a reading.
-    if (n == 0 || n * 2 < row_ptrs.size()) continue;
-    auto mid = values.begin() + static_cast<std::ptrdiff_t>(n / 2);
-    std::nth_element(values.begin(), mid, values.begin() + static_cast<std::ptrdiff_t>(n));
-    line.disparity[c] = *mid;
+    if (n == 0 || n * 2 < n_rows) continue;
+    line.disparity[c] = values[n / 2];
   }
   return line;
 }

@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <utility>
 
+#include "stereo/fixed_point.hpp"
 #include "stereo/multires.hpp"
 #include "stereo/types.hpp"
 
@@ -147,12 +148,7 @@ void SadBlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat
       // As StereoBM: the range is compared with the 16x fixed-point values as given.
       cv::filterSpeckles(raw_, kFiltered, speckle_window_, speckle_range_, speckle_buffer_);
   }
-  out.create(raw_.size(), CV_32F);
-  for (int r = 0; r < raw_.rows; ++r) {
-    const auto* src = raw_.ptr<int16_t>(r);
-    auto* dst = out.ptr<float>(r);
-    for (int c = 0; c < raw_.cols; ++c) dst[c] = src[c] < 0 ? kInvalid : src[c] / 16.0f;
-  }
+  fixed_point_to_pixels(raw_, out);
 }
 
 namespace {
