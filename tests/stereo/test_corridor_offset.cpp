@@ -65,10 +65,13 @@ TEST_CASE("disparity offset and Z0 from the parallel walls of rendered corridors
                         unknown->fixation_depth_m));
     worst_unknown = std::max(worst_unknown, std::abs(unknown->disparity_offset_px - c.offset_px));
     worst_known = std::max(worst_known, std::abs(known->disparity_offset_px - c.offset_px));
-    // 0.45 px is 3% of the disparity at 1.5 m (the thesis's Fig. 7.6 allows 5%);
+    // 0.6 px is 4% of the disparity at 1.5 m (the thesis's Fig. 7.6 allows 5%);
     // the worst cases are views where one wall shows in fewer than 40 columns.
-    CHECK(std::abs(unknown->disparity_offset_px - c.offset_px) < 0.45);
-    CHECK(std::abs(known->disparity_offset_px - c.offset_px) < 0.45);
+    // With the thesis's threshold fusion the worst was 0.39 px and the mean
+    // 0.16: the consistency fusion (fusion.hpp), chosen for aloe's criteria,
+    // leaves a wall at the frame's edge fewer columns (docs/stereo.md).
+    CHECK(std::abs(unknown->disparity_offset_px - c.offset_px) < 0.6);
+    CHECK(std::abs(known->disparity_offset_px - c.offset_px) < 0.6);
     sum_unknown += std::abs(unknown->disparity_offset_px - c.offset_px);
     CHECK(unknown->wall_angle_after_rad < 0.02);
     CHECK(std::abs(unknown->width_m - c.width) < 0.1 * c.width);
@@ -77,7 +80,7 @@ TEST_CASE("disparity offset and Z0 from the parallel walls of rendered corridors
   const double mean_unknown = sum_unknown / std::size(cases);
   MESSAGE(fmt::format("offset error: mean {:.3f} px, worst {:.3f} px (width unknown); worst {:.3f} px (width known)",
                       mean_unknown, worst_unknown, worst_known));
-  CHECK(mean_unknown < 0.2);
+  CHECK(mean_unknown < 0.25);
 }
 
 TEST_CASE("corridor offset: no answer without two side walls") {
