@@ -28,9 +28,10 @@ struct MultiresParams {
   /// the half level reach as far as the quarter one (64 full-width pixels, the
   /// thesis's nearest range), so that a near value can be confirmed by two
   /// levels (fusion.hpp); the quarter level's larger block (11, 44 full-width
-  /// columns) makes its values steadier where it is the only one to agree with.
-  /// Chosen on aloe by the criteria of issue 11 (docs/stereo.md), at no cost in
-  /// time against 16/16/16: the per-pixel part of a SIMD matcher dominates.
+  /// columns) steadies the values that only it and the half level confirm.
+  /// Chosen on aloe by the criteria of issue 11 (docs/stereo.md); on a 320x120
+  /// frame it costs the same as 16/16/16 (the per-pixel part of a SIMD matcher
+  /// dominates), on the 24-row band about 5% more.
   std::array<LevelParams, 3> levels{{{16, 9}, {32, 9}, {16, 11}}};
   FusionParams fusion{};
   /// Rows of the fused map sampled into the disparity line (median of the
@@ -51,7 +52,7 @@ struct MultiresParams {
   bool reject_range_end = false;
   /// The block matcher of every level: OpenCV's StereoBM or our SadBlockMatcher
   /// (the same algorithm and the same disparities, specialised for small
-  /// frames; sad_matcher.hpp). SAD by default: the pipeline runs about 1.4x
+  /// frames; sad_matcher.hpp). SAD by default: the pipeline runs about 1.6x
   /// faster with it (bench_stereo_multires).
   enum class Matcher { stereo_bm, sad };
   Matcher matcher = Matcher::sad;
