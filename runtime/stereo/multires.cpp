@@ -3,8 +3,12 @@
 #include <algorithm>
 #include <fmt/format.h>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/core/hal/intrin.hpp>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
+#include <vector>
+
+#include "stereo/fixed_point.hpp"
 
 namespace tino::stereo {
 
@@ -25,11 +29,23 @@ void MultiresParams::validate() const {
         throw std::invalid_argument(fmt::format(
             "level {}: the SAD matcher takes up to 64 disparities and blocks up to 21 (got {} and {})", i,
             levels[i].num_disparities, levels[i].block_size));
-  if (!(low_threshold > mid_threshold) || mid_threshold < 0)
-    throw std::invalid_argument(fmt::format(
-        "fusion thresholds must satisfy low ({}) > mid ({}) >= 0", low_threshold, mid_threshold));
+  fusion.validate();
   if (line_rows < 1) throw std::invalid_argument("line_rows must be at least 1");
   if (band_rows < 0) throw std::invalid_argument("band_rows must be >= 0");
+}
+
+int MultiresParams::largest_disparity() const {
+  int reach = 0;
+  for (std::size_t k = 0; k < levels.size(); ++k) reach = std::max(reach, levels[k].num_disparities << k);
+  return reach;
+}
+
+int MultiresParams::smallest_width() const {
+  // Each level's image must hold its search range plus a block.
+  int width = 0;
+  for (std::size_t k = 0; k < levels.size(); ++k)
+    width = std::max(width, (levels[k].num_disparities + levels[k].block_size) << k);
+  return (width + 3) / 4 * 4;
 }
 
 namespace {
@@ -43,22 +59,13 @@ cv::Ptr<cv::StereoBM> make_bm(const LevelParams& level, const MultiresParams& co
   return bm;
 }
 
-// StereoBM returns 16x fixed point; anything below minDisparity (0) is "no match".
-void to_float_disparity(const cv::Mat& raw, cv::Mat& out) {
-  out.create(raw.size(), CV_32F);
-  for (int r = 0; r < raw.rows; ++r) {
-    const auto* src = raw.ptr<short>(r);
-    auto* dst = out.ptr<float>(r);
-    for (int c = 0; c < raw.cols; ++c) dst[c] = src[c] < 0 ? kInvalid : src[c] / 16.0f;
-  }
-}
 }  // namespace
 
 cv::Mat match_stereo_bm(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
                         const MultiresParams& common) {
   cv::Mat raw, out;
   make_bm(level, common)->compute(left, right, raw);
-  to_float_disparity(raw, out);
+  fixed_point_to_pixels(raw, out);
   return out;
 }
 
@@ -79,7 +86,7 @@ void BlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& o
   }
   bm_->compute(left, right, raw_);
   if (range_end_raw_ >= 0) raw_.setTo(-16, raw_ == range_end_raw_);
-  to_float_disparity(raw_, out);
+  fixed_point_to_pixels(raw_, out);
 }
 
 cv::Mat match_disparities(const cv::Mat& left, const cv::Mat& right, const LevelParams& level,
@@ -89,49 +96,27 @@ cv::Mat match_disparities(const cv::Mat& left, const cv::Mat& right, const Level
   return out;
 }
 
-namespace {
-
-// Expands a map of width w/factor to width w by column replication and scales
-// its disparities to full-width pixels; NaN stays NaN.
-void expand(const cv::Mat& map, int factor, int full_width, cv::Mat& out) {
-  cv::resize(map, out, cv::Size(full_width, map.rows), 0, 0, cv::INTER_NEAREST);
-  out *= static_cast<double>(factor);  // NaN * factor stays NaN
-}
-
-// Halves the width by averaging column pairs (bilinear at an exact factor of 2
-// samples midway between two columns, which is that average).
+// cv::resize(INTER_LINEAR) samples midway between two columns at an exact
+// factor of 2, which is this average; this costs a quarter of it on these small images.
 void halve_width(const cv::Mat& img, cv::Mat& out) {
-  cv::resize(img, out, cv::Size(img.cols / 2, img.rows), 0, 0, cv::INTER_LINEAR);
-}
-
-void fuse_into(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter, float low_threshold,
-               float mid_threshold, cv::Mat& out) {
-  CV_Assert(full.size() == half.size() && full.size() == quarter.size());
-  out.create(full.size(), CV_32F);
-  for (int r = 0; r < full.rows; ++r) {
-    const auto* f = full.ptr<float>(r);
-    const auto* h = half.ptr<float>(r);
-    const auto* q = quarter.ptr<float>(r);
-    auto* o = out.ptr<float>(r);
-    for (int c = 0; c < full.cols; ++c) {
-      // NaN compares false, so an invalid coarse value falls through to the finer level.
-      if (q[c] > low_threshold)
-        o[c] = q[c];
-      else if (h[c] > mid_threshold)
-        o[c] = h[c];
-      else
-        o[c] = f[c];
+  if (img.type() != CV_8UC1 || img.cols % 2 != 0 || (!img.empty() && img.data == out.data))
+    throw std::invalid_argument("halve_width: an 8-bit grey image of even width, not the output itself");
+  const int w = img.cols / 2;
+  out.create(img.rows, w, CV_8U);
+  for (int r = 0; r < img.rows; ++r) {
+    const uchar* in = img.ptr(r);
+    uchar* o = out.ptr(r);
+    int x = 0;
+    for (; x + 16 <= w; x += 16) {
+      cv::v_uint8x16 even, odd;
+      cv::v_load_deinterleave(in + 2 * x, even, odd);
+      cv::v_uint16x8 e0, e1, o0, o1;
+      cv::v_expand(even, e0, e1);
+      cv::v_expand(odd, o0, o1);
+      cv::v_store(o + x, cv::v_rshr_pack<1>(e0 + o0, e1 + o1));  // (a + b + 1) >> 1
     }
+    for (; x < w; ++x) o[x] = static_cast<uchar>((in[2 * x] + in[2 * x + 1] + 1) / 2);
   }
-}
-
-}  // namespace
-
-cv::Mat fuse_disparities(const cv::Mat& full, const cv::Mat& half, const cv::Mat& quarter,
-                         float low_threshold, float mid_threshold) {
-  cv::Mat out;
-  fuse_into(full, half, quarter, low_threshold, mid_threshold, out);
-  return out;
 }
 
 DisparityLine sample_line(const cv::Mat& map, int rows) {
@@ -140,18 +125,25 @@ DisparityLine sample_line(const cv::Mat& map, int rows) {
   line.disparity.assign(map.cols, kInvalid);
   const int r0 = std::max(0, map.rows / 2 - rows / 2);
   const int r1 = std::min(map.rows, r0 + rows);
-  std::vector<const float*> row_ptrs;
-  for (int r = r0; r < r1; ++r) row_ptrs.push_back(map.ptr<float>(r));
-  std::vector<float> values(row_ptrs.size());
+  const std::size_t n_rows = static_cast<std::size_t>(std::max(0, r1 - r0));
+  // A handful of rows: their values fit on the stack, and an insertion sort
+  // beats nth_element and its allocations (this runs once per frame per column).
+  constexpr std::size_t kStackRows = 16;
+  std::array<float, kStackRows> stack_values{};
+  std::vector<float> heap_values(n_rows > kStackRows ? n_rows : 0);
+  float* values = n_rows > kStackRows ? heap_values.data() : stack_values.data();
   for (int c = 0; c < map.cols; ++c) {
     std::size_t n = 0;
-    for (const float* row : row_ptrs)
-      if (is_valid(row[c])) values[n++] = row[c];
+    for (int r = r0; r < r1; ++r) {
+      const float v = map.ptr<float>(r)[c];
+      if (!is_valid(v)) continue;
+      std::size_t i = n++;
+      for (; i > 0 && values[i - 1] > v; --i) values[i] = values[i - 1];
+      values[i] = v;
+    }
     // A majority of the rows must agree on a match, so one stray row does not make a reading.
-    if (n == 0 || n * 2 < row_ptrs.size()) continue;
-    auto mid = values.begin() + static_cast<std::ptrdiff_t>(n / 2);
-    std::nth_element(values.begin(), mid, values.begin() + static_cast<std::ptrdiff_t>(n));
-    line.disparity[c] = *mid;
+    if (n == 0 || n * 2 < n_rows) continue;
+    line.disparity[c] = values[n / 2];
   }
   return line;
 }
@@ -182,7 +174,7 @@ void MultiresStereo::compute_into(const cv::Mat& left_in, const cv::Mat& right_i
                                             right_in.rows));
   if (left_in.type() != CV_8UC1 || right_in.type() != CV_8UC1)
     throw std::invalid_argument("stereo images must be 8-bit grey");
-  const int needed = 4 * (params_.levels[2].num_disparities + params_.levels[2].block_size);
+  const int needed = params_.smallest_width();
   if (left_in.cols < needed || left_in.cols % 4 != 0)
     throw std::invalid_argument(fmt::format(
         "image width {} must be a multiple of 4 and at least {} for these levels", left_in.cols,
@@ -201,17 +193,11 @@ void MultiresStereo::compute_into(const cv::Mat& left_in, const cv::Mat& right_i
       halve_width(left_levels_[level - 1], left_levels_[level]);
       halve_width(right_levels_[level - 1], right_levels_[level]);
     }
-    auto& full_map = result.level_maps[level];
-    if (level == 0) {
-      matchers_[0].compute(left_levels_[0], right_levels_[0], full_map);
-    } else {
-      matchers_[level].compute(left_levels_[level], right_levels_[level], level_disparity_[level]);
-      expand(level_disparity_[level], 1 << level, left.cols, full_map);
-    }
-    result.level_lines[level] = sample_line(full_map, params_.line_rows);
+    matchers_[level].compute(left_levels_[level], right_levels_[level], result.level_maps[level]);
   }
-  fuse_into(result.level_maps[0], result.level_maps[1], result.level_maps[2], params_.low_threshold,
-            params_.mid_threshold, result.fused);
+  fuse_levels(result.level_maps,
+              {params_.levels[0].num_disparities, params_.levels[1].num_disparities, params_.levels[2].num_disparities},
+              params_.fusion, result.fused);
   result.fused_line = sample_line(result.fused, params_.line_rows);
 }
 
