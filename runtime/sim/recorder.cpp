@@ -69,6 +69,19 @@ std::string render_svg(const World& world, const Recorder& recorder, double robo
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"{}\">{} ({})</text>\n", X(m.x) + 4,
                        Y(m.y) - 4, open ? "#2a2" : "#c22", d.name, open ? "open" : "closed");
   }
+  // Lamps (yellow when lit, at the end of the run) and packages where they lie.
+  for (const auto& [room, where] : world.lamps()) {
+    const bool on = world.light_on(room);
+    out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"7\" fill=\"{}\" stroke=\"#886\"/>\n"
+                       "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#886\">{} light {}</text>\n",
+                       X(where.x), Y(where.y), on ? "#fd3" : "#ddd", X(where.x) + 9, Y(where.y) + 4, room, on ? "on" : "off");
+  }
+  for (const auto& [name, where] : world.packages()) {
+    if (!where) continue;  // held: drawn with the robot's end pose
+    out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"10\" height=\"10\" fill=\"#a0522d\"/>\n"
+                       "<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"11\" fill=\"#a0522d\">{}</text>\n",
+                       X(where->x) - 5, Y(where->y) - 5, X(where->x) + 8, Y(where->y) + 12, name);
+  }
   for (const auto& r : world.map().rooms) {
     const map::Point c{(r.min.x + r.max.x) / 2, (r.min.y + r.max.y) / 2};
     out += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" font-size=\"14\" text-anchor=\"middle\">{}</text>\n", X(c.x),

@@ -46,6 +46,7 @@ class World {
   // The lit room whose lamp a point sees: the room containing it, if its light is on.
   std::optional<Point> lit_lamp_seen_from(Point p) const;
   const std::map<std::string, bool, std::less<>>& lights() const { return light_on_; }
+  const std::map<std::string, Point, std::less<>>& lamps() const { return lamps_; }  // by room
 
   // Packages: where each lies (map frame), or held by the robot (nullopt).
   // Throws std::invalid_argument for an unknown package or room.

@@ -8,6 +8,7 @@
 
 #include "map/map.hpp"
 #include "pioneer/gripper.hpp"
+#include "sim/recorder.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
 
@@ -196,4 +197,22 @@ TEST_CASE("the switch byte round-trips with ArGripper's bit meanings") {
   CHECK(pioneer::encode_gripper_switches(holding) == 0x0D);
   for (int bits = 0; bits < 256; ++bits)
     CHECK(pioneer::encode_gripper_switches(pioneer::decode_gripper_switches(static_cast<std::uint8_t>(bits))) == bits);
+}
+
+TEST_CASE("the run's picture shows each room's lamp, lit or not, and each package where it lies") {
+  Scenario scenario;
+  scenario.lights = {{"Room12", true}};
+  scenario.packages = {{"Parcel", "Room13"}};
+  auto s = at({9250, 11000, 0}, scenario);
+  run(s, 1);
+  const auto svg = render_svg(s.world(), s.recorder(), s.params().radius_mm);
+  CHECK(svg.find("Room12 light on") != std::string::npos);
+  CHECK(svg.find("Room10 light off") != std::string::npos);
+  CHECK(svg.find(">Package1</text>") != std::string::npos);
+  CHECK(svg.find(">Parcel</text>") != std::string::npos);
+  s.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(GripperCommand::deploy), {}});
+  run(s, 2);
+  s.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(GripperCommand::grip_close), {}});
+  run(s, 1.5);
+  CHECK(render_svg(s.world(), s.recorder(), s.params().radius_mm).find(">Package1</text>") == std::string::npos);
 }
