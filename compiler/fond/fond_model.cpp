@@ -7,6 +7,7 @@
 
 #include "foe/foe.hpp"
 #include "fond/forgetting.hpp"
+#include "planner/world_model.hpp"
 
 namespace tino::fond {
 namespace {
@@ -147,6 +148,32 @@ std::vector<ConceptId> atoms_only(reasoner::Reasoner& reasoner, reasoner::NfId i
   return nf.atoms;
 }
 
+// The world's facts stay fixed: each sensing outcome records its literal and
+// what that makes a fact (world_facts.hpp); a sensing action on a recorded
+// proposition is recalled, not drawn again.
+void record_world_facts(reasoner::Reasoner& reasoner, const EffectCompiler& effects, FondModel& out) {
+  const kb::Model& model = reasoner.model();
+  std::vector<std::pair<ConceptId, ConceptId>> sensed;
+  for (const GroundAction& ground : out.actions) {
+    const kb::Action& action = model.actions[ground.action];
+    if (action.kind == kb::ActionKind::sensing) sensed.emplace_back(action.proposition, action.negation);
+  }
+  planner::WorldModel worlds(reasoner);
+  out.facts = compile_fact_records(worlds, effects, model.concepts.size(), sensed);
+  for (GroundAction& ground : out.actions) {
+    const kb::Action& action = model.actions[ground.action];
+    if (action.kind != kb::ActionKind::sensing || !out.facts.recorded(action.proposition)) continue;
+    for (Outcome& outcome : ground.outcomes) {
+      ConceptId literal = model.roles[outcome.role].polarity == kb::Polarity::positive ? action.proposition : action.negation;
+      ground.recalled.push_back(literal);
+      outcome.records.push_back({literal, Dnf{Term{}}});
+      const auto& implied = out.facts.implied_by[literal];
+      outcome.records.insert(outcome.records.end(), implied.begin(), implied.end());
+      std::sort(outcome.records.begin(), outcome.records.end());
+    }
+  }
+}
+
 }  // namespace
 
 FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::NormalForm& init,
@@ -206,12 +233,12 @@ FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::Norma
       for (RoleId role : {action.role, action.negative_role}) {
         Additions additions = effects.sensing(role, action.proposition, action.negation);
         simplify(horn, additions, pre);
-        ground.outcomes.push_back({role, {}, std::move(additions.added), std::move(additions.clash)});
+        ground.outcomes.push_back({role, {}, std::move(additions.added), std::move(additions.clash), {}});
       }
     } else {
       Additions additions = effects.moving(action.role);
       simplify(horn, additions, pre);
-      Outcome outcome{action.role, {}, std::move(additions.added), std::move(additions.clash)};
+      Outcome outcome{action.role, {}, std::move(additions.added), std::move(additions.clash), {}};
       for (ConceptId c : known_before[a]) {
         if (horn.persists(c, action.role)) continue;
         auto added = std::lower_bound(outcome.adds.begin(), outcome.adds.end(), c,
@@ -224,6 +251,7 @@ FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::Norma
     for (const Outcome& outcome : ground.outcomes) out.needs_consistency = out.needs_consistency || !outcome.clash.empty();
     out.actions.push_back(std::move(ground));
   }
+  record_world_facts(reasoner, effects, out);
   return out;
 }
 

@@ -10,6 +10,7 @@
 
 #include "fond/effects.hpp"
 #include "fond/horn_model.hpp"
+#include "fond/world_facts.hpp"
 
 namespace tino::fond {
 
@@ -26,6 +27,9 @@ struct Outcome {
   std::vector<ConceptId> deletes;                // unconditional, sorted
   std::vector<std::pair<ConceptId, Dnf>> adds;   // sorted by concept
   Dnf clash;                                     // makes (kb-consistent) false
+  // Sensing: the (fact-C) records it adds, conditions over (fact-...) before:
+  // the sensed literal and what it makes a fact. Empty without a record.
+  std::vector<std::pair<ConceptId, Dnf>> records;
 };
 
 struct GroundAction {
@@ -33,6 +37,10 @@ struct GroundAction {
   std::vector<ConceptId> requires_unknown;  // sensing: S and not-S are not known
   std::vector<Guard> enabled_when;          // disjunction; one empty guard: always
   std::vector<Outcome> outcomes;
+  // Sensing whose proposition has a record: besides the draw (allowed while
+  // the record decides nothing), one deterministic action per outcome,
+  // allowed when the record holds that outcome's literal.
+  std::vector<ConceptId> recalled;  // per outcome: the literal; empty without a record
 };
 
 struct FondModel {
@@ -40,6 +48,7 @@ struct FondModel {
   std::vector<ConceptId> init;               // the initial state's closed knowledge, sorted
   std::vector<std::vector<ConceptId>> goal;  // disjunction of conjunctions
   std::vector<GroundAction> actions;         // declaration order
+  FactRecords facts;                         // the world's facts learnt so far
   bool needs_consistency = false;            // some outcome may clash
   std::size_t clash_checked_states = 0;      // FOE states explored for a clash
   bool clash_check_complete = false;         // ... and they were all of them

@@ -82,11 +82,14 @@ TEST_CASE("fond-pddl: a clash beyond the checked part of the FOE is a dead end")
   CHECK(clashing_state);
 }
 
-TEST_CASE("fond-pddl: disjunctive goals become (or ...)") {
+TEST_CASE("fond-pddl: a disjunctive goal becomes a goal action per alternative and a goal fluent") {
   std::string kb = std::string(clashing_kb).replace(std::string(clashing_kb).find("P -> B;"), 7, "") + "goal NotP;\n";
   tino::fond::FondPddl out = emit_text(kb);
-  CHECK(contains(out.problem, "(:goal (or (k-B) (k-NotP)))"));
-  CHECK(contains(out.domain, ":disjunctive-preconditions"));
+  CHECK(contains(out.problem, "(:goal (goal-reached))"));
+  CHECK(contains(out.domain, "(:action achieve-goal-1\n    :parameters ()\n    :precondition (k-B)\n    :effect (goal-reached))"));
+  CHECK(contains(out.domain, "(:action achieve-goal-2\n    :parameters ()\n    :precondition (k-NotP)"));
+  CHECK_FALSE(contains(out.domain, ":disjunctive-preconditions"));
+  CHECK_FALSE(contains(out.domain, "(or"));
 }
 
 TEST_CASE("fond-pddl: constructs without a propositional meaning are refused") {

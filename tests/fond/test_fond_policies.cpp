@@ -1,0 +1,224 @@
+// What a FOND planner gets from tinoc --emit fond-pddl, without the planner:
+// - the PDDL stays inside the subset PRP's translator accepts (prp_subset.hpp);
+// - a strong-cyclic policy found on it by a small FOND solver (fond_solver.hpp),
+//   run in every consistent world with the world's facts fixed, succeeds with
+//   exactly the probability of tinoc's plan (semantics.md section 3), and is
+//   strong exactly when tinoc's plan is.
+
+#include <doctest/doctest.h>
+
+#include <filesystem>
+#include <map>
+
+#include "driver/planning.hpp"
+#include "fond_solver.hpp"
+#include "fond_test_support.hpp"
+#include "generator/office_building.hpp"
+#include "pddl_interpreter.hpp"
+#include "planner/world_model.hpp"
+#include "prp_subset.hpp"
+
+using tino::test::Compiled;
+using tino::test::contains;
+using tino::test::fond::lower;
+namespace pddl = tino::test::pddl;
+
+namespace {
+
+struct Planned {
+  tino::driver::PlannedGoal plan;
+  tino::fond::FondPddl pddl;
+};
+
+// tinoc's plan for `goal` (from `from`, else the KB's init) and the export of the same problem.
+Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& from) {
+  REQUIRE_MESSAGE(c.ok, c.diagnostics);
+  auto goal_expr = c->resolve_goal("<test>", goal);
+  REQUIRE(goal_expr);
+  tino::driver::GoalRequest request{"", *goal_expr, std::nullopt, goal, from};
+  if (!from.empty()) {
+    request.from = c->resolve_expression("<test>", from);
+    REQUIRE(request.from);
+  }
+  tino::driver::PlanningStage stage(*c, "test", "test.kb");
+  auto plans = stage.run({request}, c->model().init, tino::driver::PlanPolicy::weak, 1'000'000);
+  REQUIRE_MESSAGE(plans.size() == 1, c->diagnostics().render());
+  Planned out{std::move(plans.front()), {}};
+  out.pddl = tino::fond::emit_fond_pddl(c->reasoner(), out.plan.init, out.plan.goals, "test", {"test.kb", goal, from});
+  return out;
+}
+
+struct PolicyOutcome {
+  double success = 0;
+  bool strong_cyclic = false;
+  std::size_t states = 0, worlds = 0;
+};
+
+// The solver's policy run in every consistent world of the KB's sensed
+// propositions: a drawn outcome is the one whose newly known or recorded
+// literals are true in the world.
+PolicyOutcome run_in_every_world(Compiled& c, const tino::fond::FondPddl& out) {
+  const auto& model = c->model();
+  pddl::Problem problem = pddl::load(out.domain, out.problem);
+  pddl::StateSpace space = pddl::explore(problem);
+  pddl::Policy policy = pddl::solve_strong_cyclic(problem, space);
+
+  tino::planner::WorldModel worlds(c->reasoner());
+  // The predicates that say something of the world: (k-S), (fact-S) and their negations.
+  struct Literal {
+    tino::planner::PropositionId proposition;
+    bool value;
+  };
+  std::vector<std::optional<Literal>> says(problem.predicates.size());
+  std::vector<tino::planner::PropositionId> all;
+  for (tino::planner::PropositionId p = 0; p < worlds.size(); ++p) {
+    all.push_back(p);
+    for (bool value : {true, false}) {
+      std::string name = lower(model.concept_name(value ? worlds.concept_of(p) : worlds.negation_of(p)));
+      for (const char* prefix : {"k-", "fact-"}) {
+        if (auto it = problem.predicate_index.find(std::string(prefix) + name); it != problem.predicate_index.end()) says[it->second] = Literal{p, value};
+      }
+    }
+  }
+  PolicyOutcome result;
+  result.states = space.states.size();
+  result.strong_cyclic = policy.avoids_dead_ends;
+  for (const auto& [world, probability] : worlds.consistent_worlds(all)) {
+    std::vector<bool> value(worlds.size());
+    for (const auto& [p, v] : world) value[p] = v;
+    auto agrees = [&](std::uint32_t from, std::uint32_t to) {
+      for (std::size_t i = 0; i < says.size(); ++i) {
+        if (says[i] && space.states[to][i] && !space.states[from][i] && value[says[i]->proposition] != says[i]->value) return false;
+      }
+      return true;
+    };
+    pddl::Run run = pddl::run_policy(problem, space, policy, agrees);
+    if (run.success) result.success += probability;
+    ++result.worlds;
+  }
+  return result;
+}
+
+void check_policy(Compiled& c, const std::string& goal, const std::string& from = "") {
+  CAPTURE(goal);
+  CAPTURE(from);
+  Planned planned = plan_and_emit(c, goal, from);
+  PolicyOutcome outcome = run_in_every_world(c, planned.pddl);
+  MESSAGE(goal, (from.empty() ? std::string() : " from " + from), ": tinoc ", planned.plan.plan.success_probability,
+          ", FOND policy ", outcome.success, " over ", outcome.worlds, " worlds (", outcome.states, " PDDL states)");
+  CHECK(outcome.success == doctest::Approx(planned.plan.plan.success_probability).epsilon(1e-9));
+  CHECK(outcome.strong_cyclic == planned.plan.plan.strong);
+}
+
+}  // namespace
+
+TEST_CASE("fond-pddl policies: the thesis's office, Room12 (3/4) and Room13 from Room12 (3/8)") {
+  Compiled c = tino::test::compile_file("kb/office.kb");
+  check_policy(c, "Room12");
+  check_policy(c, "Room13", "Room12");
+  check_policy(c, "Room10 ⊔ Room13");  // a goal action per alternative
+}
+
+TEST_CASE("fond-pddl policies: the mail robot (3/8), surveillance, robocup, Fig. 6.4") {
+  Compiled mail = tino::test::compile_file("kb/mail.kb");
+  check_policy(mail, "PkgRoom12", "Corridor1 ⊓ PkgRoom10");
+  Compiled surveillance = tino::test::compile_file("kb/surveillance.kb");
+  for (const auto& [goal, from] : std::vector<std::pair<std::string, std::string>>{
+           {"Room11", "Room10"}, {"Room12", "Room11"}, {"Room13", "Room12"}, {"Room10", "Room13"},
+           {"Corridor1 ⊓ LightRoom10Off", "Corridor1"}, {"Corridor1 ⊓ LightRoom12Off", "Corridor1"}}) {
+    check_policy(surveillance, goal, from);
+  }
+  Compiled robocup = tino::test::compile_file("kb/robocup.kb");
+  check_policy(robocup, "Score");
+  Compiled two_doors = tino::test::compile_file("kb/two-doors.kb");
+  check_policy(two_doors, "Room12");
+  Compiled one_open = tino::test::compile_file("kb/two-doors-one-open.kb");
+  check_policy(one_open, "Room12");  // strong: the policy never reaches a dead end
+}
+
+TEST_CASE("fond-pddl policies: generated buildings, door knowledge forgotten and persisting") {
+  for (auto mode : {tino::bench::KnowledgeMode::forgotten, tino::bench::KnowledgeMode::persistent}) {
+    for (bool one_open : {false, true}) {
+      CAPTURE(static_cast<int>(mode));
+      CAPTURE(one_open);
+      Compiled c = tino::test::compile(tino::bench::office_building_kb({2, mode, one_open}), "building.kb");
+      check_policy(c, "GoalRoom");
+    }
+  }
+}
+
+TEST_CASE("fond-pddl: every thesis KB and the buildings stay inside PRP's translator's subset") {
+  auto check_subset = [](Compiled& c, const std::string& goal, const std::string& from) {
+    CAPTURE(goal);
+    Planned planned = plan_and_emit(c, goal, from);
+    std::vector<std::string> problems = pddl::prp_subset_violations(planned.pddl.domain, planned.pddl.problem);
+    for (const std::string& problem : problems) FAIL_CHECK(problem);
+    CHECK_FALSE(contains(planned.pddl.domain, "(or "));
+  };
+  Compiled office = tino::test::compile_file("kb/office.kb");
+  check_subset(office, "Room12", "");
+  check_subset(office, "Room10 ⊔ Room13", "");
+  Compiled mail = tino::test::compile_file("kb/mail.kb");
+  check_subset(mail, "PkgRoom12", "Corridor1 ⊓ PkgRoom10");
+  Compiled surveillance = tino::test::compile_file("kb/surveillance.kb");
+  check_subset(surveillance, "Corridor1 ⊓ LightRoom10Off", "Corridor1");
+  for (const char* path : {"kb/robocup.kb", "kb/two-doors.kb", "kb/two-doors-one-open.kb"}) {
+    Compiled c = tino::test::compile_file(path);
+    check_subset(c, lower(path).find("robocup") != std::string::npos ? "Score" : "Room12", "");
+  }
+  for (auto mode : {tino::bench::KnowledgeMode::forgotten, tino::bench::KnowledgeMode::persistent}) {
+    Compiled c = tino::test::compile(tino::bench::office_building_kb({20, mode, true}), "building.kb");
+    check_subset(c, "GoalRoom", "");
+  }
+}
+
+TEST_CASE("fond-pddl: the subset check finds what PRP's translator refuses") {
+  const char* domain = R"(
+(define (domain d) (:requirements :strips :non-deterministic :disjunctive-preconditions)
+  (:predicates (p) (q))
+  (:derived (q) (p))
+  (:action a :parameters () :precondition (or (p) (q)) :effect (and (p) (increase (total-cost) 1.5)))
+  (:action a :parameters () :precondition (and) :effect (oneof (p) (oneof (q) (p)))))
+)";
+  const char* problem = "(define (problem x) (:domain d) (:init) (:goal (or (p) (q))))";
+  std::vector<std::string> problems = pddl::prp_subset_violations(domain, problem);
+  std::string all;
+  for (const auto& p : problems) all += p + "\n";
+  CAPTURE(all);
+  CHECK(contains(all, "requirement :disjunctive-preconditions"));
+  CHECK(contains(all, "a derived predicate"));
+  CHECK(contains(all, "a precondition: not a conjunction of literals"));
+  CHECK(contains(all, "two actions named a"));
+  CHECK(contains(all, "oneof inside an outcome"));
+  CHECK(contains(all, "(increase (total-cost) <integer>)"));
+  CHECK(contains(all, "goal part (or (p) (q)) is not an atom"));
+}
+
+TEST_CASE("fond solver: a strong-cyclic policy retries a fair coin, and enters a dead end only when unavoidable") {
+  const char* domain = R"(
+(define (domain d) (:requirements :strips :non-deterministic)
+  (:predicates (start) (tried) (won) (lost))
+  (:action flip :parameters () :precondition (start) :effect (oneof (and (won)) (and)))
+  (:action gamble :parameters () :precondition (start) :effect (oneof (and (won)) (and (not (start)) (lost))))
+  (:action quit :parameters () :precondition (start) :effect (and (not (start)) (lost))))
+)";
+  pddl::Problem p = pddl::load(domain, "(define (problem x) (:domain d) (:init (start)) (:goal (won)))");
+  pddl::StateSpace space = pddl::explore(p);
+  pddl::Policy policy = pddl::solve_strong_cyclic(p, space);
+  REQUIRE(policy.solves_init);
+  CHECK(p.actions[*policy.action[0]].name == "flip");  // gamble and quit may lose
+  CHECK(policy.avoids_dead_ends);
+
+  const char* risky = R"(
+(define (domain d) (:requirements :strips :non-deterministic)
+  (:predicates (start) (won) (lost))
+  (:action gamble :parameters () :precondition (start) :effect (oneof (and (won)) (and (not (start)) (lost))))
+  (:action quit :parameters () :precondition (start) :effect (and (not (start)) (lost))))
+)";
+  pddl::Problem q = pddl::load(risky, "(define (problem x) (:domain d) (:init (start)) (:goal (won)))");
+  pddl::StateSpace risky_space = pddl::explore(q);
+  pddl::Policy gamble = pddl::solve_strong_cyclic(q, risky_space);
+  REQUIRE(gamble.solves_init);
+  CHECK(q.actions[*gamble.action[0]].name == "gamble");  // quitting is a dead end by choice
+  CHECK_FALSE(gamble.avoids_dead_ends);
+}
