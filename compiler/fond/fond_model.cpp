@@ -151,14 +151,12 @@ std::vector<ConceptId> atoms_only(reasoner::Reasoner& reasoner, reasoner::NfId i
 // The world's facts stay fixed: each sensing outcome records its literal and
 // what that makes a fact (world_facts.hpp); a sensing action on a recorded
 // proposition is recalled, not drawn again.
-void record_world_facts(reasoner::Reasoner& reasoner, const EffectCompiler& effects, FondModel& out) {
-  const kb::Model& model = reasoner.model();
+void record_world_facts(const kb::Model& model, const planner::WorldModel& worlds, const EffectCompiler& effects, FondModel& out) {
   std::vector<std::pair<ConceptId, ConceptId>> sensed;
   for (const GroundAction& ground : out.actions) {
     const kb::Action& action = model.actions[ground.action];
     if (action.kind == kb::ActionKind::sensing) sensed.emplace_back(action.proposition, action.negation);
   }
-  planner::WorldModel worlds(reasoner);
   out.facts = compile_fact_records(worlds, effects, model.concepts.size(), sensed);
   for (GroundAction& ground : out.actions) {
     const kb::Action& action = model.actions[ground.action];
@@ -174,10 +172,30 @@ void record_world_facts(reasoner::Reasoner& reasoner, const EffectCompiler& effe
   }
 }
 
+// The sensing actions the planner does not try (planner.cpp): a proposition
+// is relevant when the goal may depend on it or on one it is correlated with
+// (one component of the world model).
+std::vector<std::uint8_t> irrelevant_sensing(reasoner::Reasoner& reasoner, const planner::WorldModel& worlds,
+                                             const std::vector<reasoner::NfId>& goals, reasoner::NfId initial) {
+  const kb::Model& model = reasoner.model();
+  reasoner::Relevance relevance = reasoner.relevance(goals, initial);
+  std::vector<std::uint8_t> relevant_component(worlds.size(), 0);
+  for (planner::PropositionId p = 0; p < worlds.size(); ++p) {
+    if (relevance(worlds.concept_of(p)) || relevance(worlds.negation_of(p))) relevant_component[worlds.component_of(p)] = 1;
+  }
+  std::vector<std::uint8_t> left_out(model.actions.size(), 0);
+  for (ActionId a = 0; a < model.actions.size(); ++a) {
+    const kb::Action& action = model.actions[a];
+    if (action.kind != kb::ActionKind::sensing) continue;
+    left_out[a] = relevant_component[worlds.component_of(*worlds.proposition_of(action.proposition))] ? 0 : 1;
+  }
+  return left_out;
+}
+
 }  // namespace
 
 FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::NormalForm& init,
-                             const std::vector<reasoner::NfId>& goal_disjuncts, std::size_t clash_check_states) {
+                             const std::vector<reasoner::NfId>& goal_disjuncts, const FondModelOptions& options) {
   const kb::Model& model = reasoner.model();
   FondModel out;
   if (goal_disjuncts.empty()) throw FondError("fond-pddl: no goal");
@@ -193,8 +211,15 @@ FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::Norma
   for (reasoner::NfId goal : goal_disjuncts) out.goal.push_back(atoms_only(reasoner, goal, "goal"));
 
   HornModel horn = build_horn_model(reasoner);
-  check_for_clash(reasoner, init, clash_check_states, out);
-  Reachability reach = relaxed_reachability(horn, model, out.init);
+  check_for_clash(reasoner, init, options.clash_check_states, out);
+  planner::WorldModel worlds(reasoner);
+  if (worlds.error()) throw FondError(fmt::format("fond-pddl: {}", *worlds.error()));
+  std::vector<std::uint8_t> left_out;
+  if (options.skip_irrelevant_sensing) {
+    left_out = irrelevant_sensing(reasoner, worlds, goal_disjuncts, initial.description);
+    out.irrelevant_sensing = static_cast<std::size_t>(std::count(left_out.begin(), left_out.end(), 1));
+  }
+  Reachability reach = relaxed_reachability(horn, model, out.init, left_out);
   EffectCompiler effects(horn, model, reach);
   std::vector<std::vector<ConceptId>> known_before = known_when_applicable(horn, model, reach, effects, out.init);
 
@@ -251,7 +276,7 @@ FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::Norma
     for (const Outcome& outcome : ground.outcomes) out.needs_consistency = out.needs_consistency || !outcome.clash.empty();
     out.actions.push_back(std::move(ground));
   }
-  record_world_facts(reasoner, effects, out);
+  record_world_facts(model, worlds, effects, out);
   return out;
 }
 

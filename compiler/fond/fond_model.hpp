@@ -52,13 +52,22 @@ struct FondModel {
   bool needs_consistency = false;            // some outcome may clash
   std::size_t clash_checked_states = 0;      // FOE states explored for a clash
   bool clash_check_complete = false;         // ... and they were all of them
+  std::size_t irrelevant_sensing = 0;        // sensing actions left out: the goal cannot depend on them
+};
+
+struct FondModelOptions {
+  std::size_t clash_check_states = 20'000;
+  bool skip_irrelevant_sensing = true;
 };
 
 // Compiles the knowledge-level model from `init` (a seed, closed here) to the
 // goal disjuncts. Throws FondError for a KB whose FOE clashes within the first
 // `clash_check_states` states, or that uses constructs with no propositional
-// encoding.
+// encoding. With `skip_irrelevant_sensing`, sensing actions whose proposition
+// the goal cannot depend on are left out, as tinoc's planner leaves them out
+// (planner.hpp): their outcomes cannot change what a policy achieves, and
+// each would double the states a FOND planner explores.
 FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::NormalForm& init,
-                             const std::vector<reasoner::NfId>& goal_disjuncts, std::size_t clash_check_states);
+                             const std::vector<reasoner::NfId>& goal_disjuncts, const FondModelOptions& options);
 
 }  // namespace tino::fond

@@ -166,6 +166,11 @@ class Writer {
         ascii(options_.init_text.empty() ? describe(fond_.init) : options_.init_text),
         fmt::join(init_names, ", "), fond_.fluents.size() + fond_.facts.literals.size(), action_count(),
         scale_ == 1 ? std::string(" as in the KB") : fmt::format(" are the KB's times {}", scale_));
+    if (fond_.irrelevant_sensing > 0) {
+      out += fmt::format("; {} sensing action(s) left out: the goal cannot depend on what they sense (tinoc's planner "
+                         "does not try them either).\n",
+                         fond_.irrelevant_sensing);
+    }
     if (fond_.clash_check_complete) {
       out += fmt::format("; the whole FOE ({} states) was checked: no reachable state clashes.\n", fond_.clash_checked_states);
     } else {
@@ -338,7 +343,7 @@ class Writer {
 FondPddl emit_fond_pddl(reasoner::Reasoner& reasoner, const reasoner::NormalForm& init,
                         const std::vector<reasoner::NfId>& goal_disjuncts, std::string_view problem_name,
                         const FondOptions& options) {
-  FondModel fond = compile_fond_model(reasoner, init, goal_disjuncts, options.clash_check_states);
+  FondModel fond = compile_fond_model(reasoner, init, goal_disjuncts, {options.clash_check_states, options.skip_irrelevant_sensing});
   Writer writer(reasoner, fond, problem_name, options);
   return {writer.domain(), writer.problem(), fond.fluents.size() + fond.facts.literals.size(), writer.action_count()};
 }

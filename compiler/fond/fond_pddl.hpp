@@ -40,6 +40,9 @@ struct FondOptions {
   // reachable clash, as tinoc does; beyond it, a clashing state is a dead end
   // of the PDDL model (the (kb-consistent) fluent).
   std::size_t clash_check_states = 20'000;
+  // Leave out sensing actions whose proposition the goal cannot depend on, as
+  // tinoc's planner does (off: the whole FOE, for tests that compare with it).
+  bool skip_irrelevant_sensing = true;
 };
 
 // Throws FondError (a clear, user-facing message) for a KB whose FOE clashes

@@ -130,7 +130,8 @@ HornModel build_horn_model(reasoner::Reasoner& reasoner) {
   return horn;
 }
 
-Reachability relaxed_reachability(const HornModel& horn, const kb::Model& model, const std::vector<ConceptId>& init) {
+Reachability relaxed_reachability(const HornModel& horn, const kb::Model& model, const std::vector<ConceptId>& init,
+                                  const std::vector<std::uint8_t>& left_out) {
   Reachability reach;
   reach.atom.assign(horn.concept_count, 0);
   reach.action.assign(model.actions.size(), 0);
@@ -169,7 +170,7 @@ Reachability relaxed_reachability(const HornModel& horn, const kb::Model& model,
   };
   auto enable = [&](RoleId role) {
     ActionId action = *model.roles[role].action;
-    if (reach.action[action]) return;
+    if (reach.action[action] || (!left_out.empty() && left_out[action])) return;
     reach.action[action] = 1;
     const kb::Action& a = model.actions[action];
     std::vector<RoleId> roles{a.role};

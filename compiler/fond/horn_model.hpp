@@ -79,6 +79,8 @@ struct Reachability {
   std::vector<std::uint8_t> action;  // per action
 };
 
-Reachability relaxed_reachability(const HornModel& horn, const kb::Model& model, const std::vector<ConceptId>& init);
+// `left_out` (per action, may be empty) marks actions the export omits.
+Reachability relaxed_reachability(const HornModel& horn, const kb::Model& model, const std::vector<ConceptId>& init,
+                                  const std::vector<std::uint8_t>& left_out = {});
 
 }  // namespace tino::fond

@@ -25,9 +25,9 @@ struct Emitted {
   reasoner::NormalForm init;
 };
 
-// `goals` (normalised alternatives) from `init`; by default the KB's last
-// goal, from its own initial state if it has one.
-inline Emitted emit(Compiled& c, const std::string& name = "test") {
+// The KB's last goal, from its own initial state if it has one, with every
+// sensing action kept (the whole FOE) unless `skip_irrelevant_sensing`.
+inline Emitted emit(Compiled& c, const std::string& name = "test", bool skip_irrelevant_sensing = false) {
   REQUIRE_MESSAGE(c.ok, c.diagnostics);
   auto& reasoner = c->reasoner();
   const auto& model = c->model();
@@ -37,7 +37,7 @@ inline Emitted emit(Compiled& c, const std::string& name = "test") {
   Emitted e;
   e.init = reasoner.store().get(reasoner.normalize(goal.from ? *goal.from : *model.init));
   e.goals.push_back(reasoner.normalize(goal.goal));
-  e.pddl = tino::fond::emit_fond_pddl(reasoner, e.init, e.goals, name, {"test.kb", "", "", 20'000});
+  e.pddl = tino::fond::emit_fond_pddl(reasoner, e.init, e.goals, name, {"test.kb", "", "", 20'000, skip_irrelevant_sensing});
   return e;
 }
 

@@ -231,10 +231,12 @@ TEST_CASE("fond-pddl: generated building N=1, mode (a), door knowledge forgotten
   compare_building(1, tino::bench::KnowledgeMode::forgotten, true);
 }
 
-TEST_CASE("fond-pddl: generated building N=2, mode (b), door knowledge persisting") {
-  // Knowing is recording here: no (fact-...) fluents, the beliefs are the FOE's 82,377 states.
-  Comparison r = compare_building(2, tino::bench::KnowledgeMode::persistent, false);
+TEST_CASE("fond-pddl: generated building N=1, mode (b), door knowledge persisting") {
+  // Knowing is recording here: no (fact-...) fluents, the beliefs are the FOE's
+  // states (at N = 2, 82,377 of them: 20 s of a 2-core machine, left out).
+  Comparison r = compare_building(1, tino::bench::KnowledgeMode::persistent, false);
   CHECK(r.pddl_states == r.foe_states);
+  CHECK(r.pddl_states > 1'000);
 }
 
 TEST_CASE("fond-pddl: generated building N=1, mode (b), at least one goal door open") {

@@ -31,7 +31,7 @@ struct Planned {
 };
 
 // tinoc's plan for `goal` (from `from`, else the KB's init) and the export of the same problem.
-Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& from) {
+Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& from, bool skip_irrelevant_sensing = true) {
   REQUIRE_MESSAGE(c.ok, c.diagnostics);
   auto goal_expr = c->resolve_goal("<test>", goal);
   REQUIRE(goal_expr);
@@ -44,7 +44,7 @@ Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& f
   auto plans = stage.run({request}, c->model().init, tino::driver::PlanPolicy::weak, 1'000'000);
   REQUIRE_MESSAGE(plans.size() == 1, c->diagnostics().render());
   Planned out{std::move(plans.front()), {}};
-  out.pddl = tino::fond::emit_fond_pddl(c->reasoner(), out.plan.init, out.plan.goals, "test", {"test.kb", goal, from});
+  out.pddl = tino::fond::emit_fond_pddl(c->reasoner(), out.plan.init, out.plan.goals, "test", {"test.kb", goal, from, 20'000, skip_irrelevant_sensing});
   return out;
 }
 
@@ -99,10 +99,10 @@ PolicyOutcome run_in_every_world(Compiled& c, const tino::fond::FondPddl& out) {
   return result;
 }
 
-void check_policy(Compiled& c, const std::string& goal, const std::string& from = "") {
+void check_policy(Compiled& c, const std::string& goal, const std::string& from = "", bool skip_irrelevant_sensing = true) {
   CAPTURE(goal);
   CAPTURE(from);
-  Planned planned = plan_and_emit(c, goal, from);
+  Planned planned = plan_and_emit(c, goal, from, skip_irrelevant_sensing);
   PolicyOutcome outcome = run_in_every_world(c, planned.pddl);
   MESSAGE(goal, (from.empty() ? std::string() : " from " + from), ": tinoc ", planned.plan.plan.success_probability,
           ", FOND policy ", outcome.success, " over ", outcome.worlds, " worlds (", outcome.states, " PDDL states)");
@@ -117,6 +117,9 @@ TEST_CASE("fond-pddl policies: the thesis's office, Room12 (3/4) and Room13 from
   check_policy(c, "Room12");
   check_policy(c, "Room13", "Room12");
   check_policy(c, "Room10 ⊔ Room13");  // a goal action per alternative
+  // With every sensing action kept, too: sensing what the goal cannot depend on changes nothing.
+  check_policy(c, "Room12", "", false);
+  check_policy(c, "Room13", "Room12", false);
 }
 
 TEST_CASE("fond-pddl policies: the mail robot (3/8), surveillance, robocup, Fig. 6.4") {

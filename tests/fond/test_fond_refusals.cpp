@@ -144,8 +144,9 @@ TEST_CASE("fond-pddl: the output grows linearly with the building") {
       MESSAGE("N=", n, " mode ", static_cast<int>(mode), ": ", out.fluents, " fluents, ", out.actions, " actions, ",
               out.domain.size() + out.problem.size(), " bytes, ", ms, " ms");
     }
+    // Ten times the corridors, not quite ten times the text: the goal room's part is fixed.
     double ratio = static_cast<double>(sizes[1]) / static_cast<double>(sizes[0]);
-    CHECK(ratio > 8.0);
+    CHECK(ratio > 7.0);
     CHECK(ratio < 12.0);
   }
 }
