@@ -37,10 +37,17 @@ struct GroundAction {
   std::vector<ConceptId> requires_unknown;  // sensing: S and not-S are not known
   std::vector<Guard> enabled_when;          // disjunction; one empty guard: always
   std::vector<Outcome> outcomes;
-  // Sensing whose proposition has a record: besides the draw (allowed while
-  // the record decides nothing), one deterministic action per outcome,
-  // allowed when the record holds that outcome's literal.
-  std::vector<ConceptId> recalled;  // per outcome: the literal; empty without a record
+  // Sensing whose proposition has a record: the draw is allowed while neither
+  // literal is a fact; a recall is a deterministic action for one outcome,
+  // allowed when the record holds its literal. A literal that persists through
+  // every action and that only its own sensing records is known whenever it
+  // is a fact: it needs no recall.
+  std::vector<ConceptId> recorded;  // the proposition's two literals, or empty
+  struct Recall {
+    std::size_t outcome = 0;
+    ConceptId literal = 0;
+  };
+  std::vector<Recall> recalls;
 };
 
 struct FondModel {

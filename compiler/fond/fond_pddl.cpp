@@ -94,7 +94,7 @@ class Writer {
 
   std::size_t action_count() const {
     std::size_t count = goal_actions_.size();
-    for (const auto& names : action_names_) count += names.size() * (1 + names.front().recall.size());
+    for (const auto& names : action_names_) count += names.size() * (1 + names.front().recall.size());  // per guard
     return count;
   }
 
@@ -224,7 +224,9 @@ class Writer {
         base += parts.empty() ? std::string("-always") : fmt::format("-when-{}", fmt::join(parts, "-"));
       }
       ActionNames names{names_.make("", base), {}};
-      for (ConceptId literal : ground.recalled) names.recall.push_back(names_.make("", fmt::format("{}-recall-{}", base, model_.concept_name(literal))));
+      for (const GroundAction::Recall& recall : ground.recalls) {
+        names.recall.push_back(names_.make("", fmt::format("{}-recall-{}", base, model_.concept_name(recall.literal))));
+      }
       out.push_back(std::move(names));
     }
     return out;
@@ -299,20 +301,21 @@ class Writer {
         continue;
       }
       std::vector<std::string> draw = pre;
-      for (ConceptId literal : ground.recalled) draw.push_back(fmt::format("(not {})", fact(literal)));
+      for (ConceptId literal : ground.recorded) draw.push_back(fmt::format("(not {})", fact(literal)));
       fmt::format_to(o,
                      "  (:action {}\n    :parameters ()\n    :precondition {}\n"
                      "    :effect (and (increase (total-cost) {})\n      (oneof\n        ; {}\n        {}\n        ; {}\n        {})))\n",
                      names[g].draw, conjoin(draw), cost, ascii(model_.role_name(ground.outcomes[0].role)),
                      outcome(ground.outcomes[0], "        ", true), ascii(model_.role_name(ground.outcomes[1].role)),
                      outcome(ground.outcomes[1], "        ", true));
-      for (std::size_t k = 0; k < ground.recalled.size(); ++k) {
+      for (std::size_t r = 0; r < ground.recalls.size(); ++r) {
+        const auto [k, literal] = ground.recalls[r];
         std::vector<std::string> recall = pre;
-        recall.push_back(fact(ground.recalled[k]));
+        recall.push_back(fact(literal));
         std::string effect = outcome(ground.outcomes[k], "    ", false);
         effect.insert(effect.size() - 1, fmt::format("\n      (increase (total-cost) {})", cost));
         fmt::format_to(o, "  ; {} when {} is a fact: deterministic\n  (:action {}\n    :parameters ()\n    :precondition {}\n    :effect {})\n",
-                       ascii(model_.role_name(ground.outcomes[k].role)), model_.concept_name(ground.recalled[k]), names[g].recall[k],
+                       ascii(model_.role_name(ground.outcomes[k].role)), model_.concept_name(literal), names[g].recall[r],
                        conjoin(recall), effect);
       }
     }
