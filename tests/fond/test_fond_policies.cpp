@@ -139,6 +139,41 @@ TEST_CASE("fond-pddl policies: the mail robot (3/8), surveillance, robocup, Fig.
   check_policy(one_open, "Room12");  // strong: the policy never reaches a dead end
 }
 
+TEST_CASE("fond-pddl policies: facts implied by two observations made at different times") {
+  // One of three doors is open. Door knowledge is forgotten on the way, so
+  // after finding A and B closed the robot does not *know* that C is open,
+  // but it is a fact of the world: the record says so, sensing C is then
+  // deterministic, and the policy is strong as tinoc's plan is. Without the
+  // record's closure, C's draw would have a dead-end outcome.
+  const char* text = R"(
+concept Corridor, Room;
+disjoint Corridor, Room;
+Hall ≤ Corridor;
+AtA ≤ Hall;
+AtB ≤ Hall;
+AtC ≤ Hall;
+disjoint AtA, AtB, AtC;
+Goal ≤ Room;
+for D in A, B, C {
+  moving GoTo$D = GoTo(Door$D);
+  Hall ↦ ∃ₖ GoTo$D ⊓ ∀GoTo$D.At$D;
+  moving Enter$D = Enter(Door$D);
+  sensing Sense$D senses Open$D / Closed$D = SenseDoor(Door$D);
+  At$D ⊓ Open$D ↦ ∃ₖ Enter$D ⊓ ∀Enter$D.Goal;
+  sense Sense$D when At$D;
+}
+⊤ ⊑ OpenA ⊔ OpenB ⊔ OpenC;
+init Hall;
+goal Goal;
+)";
+  Compiled c = tino::test::compile(text, "three-doors.kb");
+  Planned planned = plan_and_emit(c, "Goal", "");
+  CHECK(planned.plan.plan.strong);
+  CHECK(contains(planned.pddl.domain, "(when (fact-ClosedA) (fact-OpenC))"));
+  CHECK(contains(planned.pddl.domain, "(:action SenseC-recall-OpenC"));
+  check_policy(c, "Goal");
+}
+
 TEST_CASE("fond-pddl policies: generated buildings, door knowledge forgotten and persisting") {
   for (auto mode : {tino::bench::KnowledgeMode::forgotten, tino::bench::KnowledgeMode::persistent}) {
     for (bool one_open : {false, true}) {
