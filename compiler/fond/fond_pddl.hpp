@@ -4,14 +4,20 @@
 // planners (PRP, MyND, FOND-SAT, Paladinus) can be run on the same problem.
 // docs/fond-pddl.md describes the encoding.
 //
-// - One fluent (k-C) per concept C the robot can know: "the robot knows C".
-// - A moving action is applicable when its ∃ₖ precondition is known; it
-//   deletes what it forgets and adds (conditionally) the closure of what its
-//   ∀R.C parts and the persisting concepts give.
-// - A sensing action is applicable while neither S nor not-S is known, and
-//   has `(oneof <S known> <not-S known>)`, each outcome adding the closure.
+// - One fluent (k-C) per concept C the robot can know: "the robot knows C",
+//   and one (fact-C) per sensed literal whose value can be forgotten: "C is a
+//   fact of this world, observed or implied by observations", never deleted
+//   (the world stays fixed, semantics.md section 3).
+// - A moving action is applicable when its ∃ₖ precondition is known (one
+//   PDDL action per rule that enables it); it deletes what it forgets and
+//   adds (conditionally) the closure of what its ∀R.C parts and the
+//   persisting concepts give.
+// - A sensing action, per `sense ... when` guard, is applicable while
+//   neither S nor not-S is known; it is `(oneof <S known> <not-S known>)`
+//   while S is not a fact, and a deterministic recall of the fact once it is.
+// - A `⊔` goal is a goal action per alternative and the goal (goal-reached).
 // - The static closure (TBox, Horn rules, ⊔ rules) is compiled into the
-//   effects: no derived predicates.
+//   effects: no derived predicates, no disjunction anywhere (PRP's subset).
 // - Costs: `:action-costs`; priors appear in comments only.
 // The output is deterministic byte for byte.
 
