@@ -158,10 +158,10 @@ void record_world_facts(const kb::Model& model, const planner::WorldModel& world
     if (action.kind == kb::ActionKind::sensing) sensed.emplace_back(action.proposition, action.negation);
   }
   out.facts = compile_fact_records(worlds, effects, model.concepts.size(), sensed);
-  std::vector<std::uint8_t> implied(model.concepts.size(), 0);  // recorded other than by sensing it
-  for (ConceptId c : out.facts.initial) implied[c] = 1;
+  std::vector<std::uint8_t> recorded_otherwise(model.concepts.size(), 0);  // not (only) by sensing it
+  for (ConceptId c : out.facts.initial) recorded_otherwise[c] = 1;
   for (const auto& list : out.facts.implied_by) {
-    for (const auto& [c, dnf] : list) implied[c] = 1;
+    for (const auto& [c, dnf] : list) recorded_otherwise[c] = 1;
   }
   for (GroundAction& ground : out.actions) {
     const kb::Action& action = model.actions[ground.action];
@@ -170,7 +170,7 @@ void record_world_facts(const kb::Model& model, const planner::WorldModel& world
     for (std::size_t k = 0; k < ground.outcomes.size(); ++k) {
       Outcome& outcome = ground.outcomes[k];
       ConceptId literal = model.roles[outcome.role].polarity == kb::Polarity::positive ? action.proposition : action.negation;
-      if (implied[literal] || !effects.globally_kept(literal)) ground.recalls.push_back({k, literal});
+      if (recorded_otherwise[literal] || !effects.globally_kept(literal)) ground.recalls.push_back({k, literal});
       outcome.records.push_back({literal, Dnf{Term{}}});
       const auto& implied = out.facts.implied_by[literal];
       outcome.records.insert(outcome.records.end(), implied.begin(), implied.end());

@@ -72,7 +72,10 @@ class Checker {
   static std::string describe(const SExpr& e) {
     if (!e.is_list()) return e.atom;
     std::string out = "(";
-    for (std::size_t i = 0; i < e.items.size(); ++i) out += (i ? " " : "") + describe(e.items[i]);
+    for (std::size_t i = 0; i < e.items.size(); ++i) {
+      if (i > 0) out += ' ';
+      out += describe(e.items[i]);
+    }
     return out + ")";
   }
 };

@@ -45,7 +45,7 @@ struct BeliefSpace {
 };
 
 BeliefSpace explore_beliefs(Compiled& c, const Emitted& e, tino::foe::Foe& foe,
-                            const std::vector<tino::planner::PropositionId>& recorded) {
+                            const std::vector<tino::planner::PropositionId>& recorded, const std::set<std::string>& exported) {
   auto& reasoner = c->reasoner();
   const auto& model = c->model();
   tino::planner::WorldModel worlds(reasoner);
@@ -79,6 +79,7 @@ BeliefSpace explore_beliefs(Compiled& c, const Emitted& e, tino::foe::Foe& foe,
       const auto& role = model.roles[edge.role];
       const auto& action = model.actions[*role.action];
       std::string label = lower(action.name);
+      if (!exported.count(label)) continue;  // sensing the export leaves out (irrelevant to the goal)
       tino::planner::Observations next = observed;
       if (role.polarity != tino::kb::Polarity::none) {
         const bool value = role.polarity == tino::kb::Polarity::positive;
@@ -119,7 +120,9 @@ Comparison compare_with_beliefs(Compiled& c, const Emitted& e) {
   for (tino::planner::PropositionId p = 0; p < worlds.size(); ++p) {
     if (problem.predicate_index.count("fact-" + lower(model.concept_name(worlds.concept_of(p))))) recorded.push_back(p);
   }
-  BeliefSpace beliefs = explore_beliefs(c, e, foe, recorded);
+  std::set<std::string> exported;  // the KB actions the PDDL runs
+  for (const auto& action : problem.actions) exported.insert(action.name.substr(0, action.name.find('-')));
+  BeliefSpace beliefs = explore_beliefs(c, e, foe, recorded, exported);
 
   const bool consistency = problem.predicate_index.count("kb-consistent") != 0;
   const auto goal_reached = problem.predicate_index.find("goal-reached");
@@ -244,12 +247,18 @@ TEST_CASE("fond-pddl: generated building N=1, mode (b), at least one goal door o
 }
 
 TEST_CASE("fond-pddl: robocup.kb, the mail robot (role-specific persistence), surveillance.kb") {
-  for (const char* path : {"kb/robocup.kb", "kb/mail.kb", "kb/surveillance.kb"}) {
+  for (const char* path : {"kb/robocup.kb", "kb/mail.kb"}) {
     CAPTURE(path);
     Compiled c = tino::test::compile_file(path);
     Emitted e = emit(c);
     compare_with_beliefs(c, e);
   }
+  // With irrelevant sensing left out (every sensing kept: 28,575 beliefs, 90 s
+  // under ASan): the belief search skips the same sensing actions.
+  Compiled c = tino::test::compile_file("kb/surveillance.kb");
+  Emitted e = emit(c, "test", true);
+  Comparison r = compare_with_beliefs(c, e);
+  CHECK(r.pddl_states < r.foe_states);
 }
 
 TEST_CASE("fond-pddl: definitions, ⊤ rules, notₖ on a moving action and rules joining kept and new knowledge") {

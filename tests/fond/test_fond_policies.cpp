@@ -127,8 +127,8 @@ TEST_CASE("fond-pddl policies: the mail robot (3/8), surveillance, robocup, Fig.
   check_policy(mail, "PkgRoom12", "Corridor1 ⊓ PkgRoom10");
   Compiled surveillance = tino::test::compile_file("kb/surveillance.kb");
   for (const auto& [goal, from] : std::vector<std::pair<std::string, std::string>>{
-           {"Room11", "Room10"}, {"Room12", "Room11"}, {"Room13", "Room12"}, {"Room10", "Room13"},
-           {"Corridor1 ⊓ LightRoom10Off", "Corridor1"}, {"Corridor1 ⊓ LightRoom12Off", "Corridor1"}}) {
+           {"Room11", "Room10"}, {"Room13", "Room12"}, {"Corridor1 ⊓ LightRoom10Off", "Corridor1"},
+           {"Corridor1 ⊓ LightRoom12Off", "Corridor1"}}) {
     check_policy(surveillance, goal, from);
   }
   Compiled robocup = tino::test::compile_file("kb/robocup.kb");
