@@ -7,6 +7,7 @@
 
 #include "foe/foe.hpp"
 #include "fond/forgetting.hpp"
+#include "planner/world_model.hpp"
 
 namespace tino::fond {
 namespace {
@@ -147,10 +148,61 @@ std::vector<ConceptId> atoms_only(reasoner::Reasoner& reasoner, reasoner::NfId i
   return nf.atoms;
 }
 
+// The world's facts stay fixed: each sensing outcome records its literal and
+// what that makes a fact (world_facts.hpp); a sensing action on a recorded
+// proposition is recalled, not drawn again.
+void record_world_facts(const kb::Model& model, const planner::WorldModel& worlds, const EffectCompiler& effects, FondModel& out) {
+  std::vector<std::pair<ConceptId, ConceptId>> sensed;
+  for (const GroundAction& ground : out.actions) {
+    const kb::Action& action = model.actions[ground.action];
+    if (action.kind == kb::ActionKind::sensing) sensed.emplace_back(action.proposition, action.negation);
+  }
+  out.facts = compile_fact_records(worlds, effects, model.concepts.size(), sensed);
+  std::vector<std::uint8_t> recorded_otherwise(model.concepts.size(), 0);  // not (only) by sensing it
+  for (ConceptId c : out.facts.initial) recorded_otherwise[c] = 1;
+  for (const auto& list : out.facts.implied_by) {
+    for (const auto& [c, dnf] : list) recorded_otherwise[c] = 1;
+  }
+  for (GroundAction& ground : out.actions) {
+    const kb::Action& action = model.actions[ground.action];
+    if (action.kind != kb::ActionKind::sensing || !out.facts.recorded(action.proposition)) continue;
+    ground.recorded = {action.proposition, action.negation};
+    for (std::size_t k = 0; k < ground.outcomes.size(); ++k) {
+      Outcome& outcome = ground.outcomes[k];
+      ConceptId literal = model.roles[outcome.role].polarity == kb::Polarity::positive ? action.proposition : action.negation;
+      if (recorded_otherwise[literal] || !effects.globally_kept(literal)) ground.recalls.push_back({k, literal});
+      outcome.records.push_back({literal, Dnf{Term{}}});
+      const auto& implied = out.facts.implied_by[literal];
+      outcome.records.insert(outcome.records.end(), implied.begin(), implied.end());
+      std::sort(outcome.records.begin(), outcome.records.end());
+    }
+  }
+}
+
+// The sensing actions the planner does not try (planner.cpp): a proposition
+// is relevant when the goal may depend on it or on one it is correlated with
+// (one component of the world model).
+std::vector<std::uint8_t> irrelevant_sensing(reasoner::Reasoner& reasoner, const planner::WorldModel& worlds,
+                                             const std::vector<reasoner::NfId>& goals, reasoner::NfId initial) {
+  const kb::Model& model = reasoner.model();
+  reasoner::Relevance relevance = reasoner.relevance(goals, initial);
+  std::vector<std::uint8_t> relevant_component(worlds.size(), 0);
+  for (planner::PropositionId p = 0; p < worlds.size(); ++p) {
+    if (relevance(worlds.concept_of(p)) || relevance(worlds.negation_of(p))) relevant_component[worlds.component_of(p)] = 1;
+  }
+  std::vector<std::uint8_t> left_out(model.actions.size(), 0);
+  for (ActionId a = 0; a < model.actions.size(); ++a) {
+    const kb::Action& action = model.actions[a];
+    if (action.kind != kb::ActionKind::sensing) continue;
+    left_out[a] = relevant_component[worlds.component_of(*worlds.proposition_of(action.proposition))] ? 0 : 1;
+  }
+  return left_out;
+}
+
 }  // namespace
 
 FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::NormalForm& init,
-                             const std::vector<reasoner::NfId>& goal_disjuncts, std::size_t clash_check_states) {
+                             const std::vector<reasoner::NfId>& goal_disjuncts, const FondModelOptions& options) {
   const kb::Model& model = reasoner.model();
   FondModel out;
   if (goal_disjuncts.empty()) throw FondError("fond-pddl: no goal");
@@ -166,8 +218,15 @@ FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::Norma
   for (reasoner::NfId goal : goal_disjuncts) out.goal.push_back(atoms_only(reasoner, goal, "goal"));
 
   HornModel horn = build_horn_model(reasoner);
-  check_for_clash(reasoner, init, clash_check_states, out);
-  Reachability reach = relaxed_reachability(horn, model, out.init);
+  check_for_clash(reasoner, init, options.clash_check_states, out);
+  planner::WorldModel worlds(reasoner);
+  if (worlds.error()) throw FondError(fmt::format("fond-pddl: {}", *worlds.error()));
+  std::vector<std::uint8_t> left_out;
+  if (options.skip_irrelevant_sensing) {
+    left_out = irrelevant_sensing(reasoner, worlds, goal_disjuncts, initial.description);
+    out.irrelevant_sensing = static_cast<std::size_t>(std::count(left_out.begin(), left_out.end(), 1));
+  }
+  Reachability reach = relaxed_reachability(horn, model, out.init, left_out);
   EffectCompiler effects(horn, model, reach);
   std::vector<std::vector<ConceptId>> known_before = known_when_applicable(horn, model, reach, effects, out.init);
 
@@ -206,12 +265,12 @@ FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::Norma
       for (RoleId role : {action.role, action.negative_role}) {
         Additions additions = effects.sensing(role, action.proposition, action.negation);
         simplify(horn, additions, pre);
-        ground.outcomes.push_back({role, {}, std::move(additions.added), std::move(additions.clash)});
+        ground.outcomes.push_back({role, {}, std::move(additions.added), std::move(additions.clash), {}});
       }
     } else {
       Additions additions = effects.moving(action.role);
       simplify(horn, additions, pre);
-      Outcome outcome{action.role, {}, std::move(additions.added), std::move(additions.clash)};
+      Outcome outcome{action.role, {}, std::move(additions.added), std::move(additions.clash), {}};
       for (ConceptId c : known_before[a]) {
         if (horn.persists(c, action.role)) continue;
         auto added = std::lower_bound(outcome.adds.begin(), outcome.adds.end(), c,
@@ -224,6 +283,7 @@ FondModel compile_fond_model(reasoner::Reasoner& reasoner, const reasoner::Norma
     for (const Outcome& outcome : ground.outcomes) out.needs_consistency = out.needs_consistency || !outcome.clash.empty();
     out.actions.push_back(std::move(ground));
   }
+  record_world_facts(model, worlds, effects, out);
   return out;
 }
 
