@@ -121,9 +121,8 @@ bool Compilation::make_foe(const std::optional<kb::Expr>& init_override, bool bu
 void report_foe_problem(const foe::Problem& problem, const kb::Model& model, DiagnosticEngine& diagnostics) {
   if (problem.kind == foe::Problem::Kind::state_limit) {
     diagnostics.error(fmt::format("the FOE grew past {} states; stopped", problem.limit))
-        .notes.push_back({"help: raise --max-states, or let sensed knowledge be forgotten by moving actions "
-                          "(fewer `persist` declarations) so the FOE stays small",
-                          std::nullopt});
+        .help("raise --max-states, or let sensed knowledge be forgotten by moving actions "
+                          "(fewer `persist` declarations) so the FOE stays small");
     return;
   }
   std::vector<std::string> path;
@@ -131,12 +130,11 @@ void report_foe_problem(const foe::Problem& problem, const kb::Model& model, Dia
   Diagnostic& d = diagnostics.error(fmt::format("the KB is inconsistent: a reachable state knows both `{}` and `{}`, which are disjoint",
                                                 model.concept_name(problem.clash.first),
                                                 model.concept_name(problem.clash.second)));
-  d.notes.push_back({path.empty() ? std::string("in the initial state")
-                                  : fmt::format("path from init: {}", fmt::join(path, ", ")),
-                     std::nullopt});
-  d.notes.push_back({fmt::format("`{}` is declared here", model.concept_name(problem.clash.first)),
+  d.note(path.empty() ? std::string("in the initial state")
+                                  : fmt::format("path from init: {}", fmt::join(path, ", ")));
+  d.note(fmt::format("`{}` is declared here", model.concept_name(problem.clash.first)),
                      model.concepts[problem.clash.first].loc});
-  d.notes.push_back({fmt::format("`{}` is declared here", model.concept_name(problem.clash.second)),
+  d.note(fmt::format("`{}` is declared here", model.concept_name(problem.clash.second)),
                      model.concepts[problem.clash.second].loc});
 }
 

@@ -109,9 +109,9 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
                                   request.goal_text, value.success, value.expected_cost,
                                   planned.plan.success_probability, planned.plan.expected_cost));
     for (const plan::WorldOutcome& row : planned.plan.worlds) {
-      d.notes.push_back({fmt::format("{}: {} at cost {}", planner::describe_world(row.world), row.success ? "success" : "FAIL", row.cost), std::nullopt});
+      d.note(fmt::format("{}: {} at cost {}", planner::describe_world(row.world), row.success ? "success" : "FAIL", row.cost));
     }
-    d.notes.push_back({"plan: " + plan_outline(planned.plan.root), std::nullopt});
+    d.note("plan: " + plan_outline(planned.plan.root));
     return std::nullopt;
   }
   planned.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -129,13 +129,13 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
     if (policy == PlanPolicy::strong) {
       Diagnostic& d = diagnostics.error(fmt::format("no strong plan for `{}`: the best plan succeeds with probability {:.4g}",
                                                     request.goal_text, planned.plan.success_probability));
-      for (const std::string& world : failing) d.notes.push_back({fmt::format("fails when {}", world), std::nullopt});
+      for (const std::string& world : failing) d.note(fmt::format("fails when {}", world));
       return std::nullopt;
     }
     if (policy == PlanPolicy::best) {
       Diagnostic& d = diagnostics.warning(fmt::format("the plan for `{}` is weak: it succeeds with probability {:.4g}",
                                                       request.goal_text, planned.plan.success_probability));
-      for (const std::string& world : failing) d.notes.push_back({fmt::format("fails when {}", world), std::nullopt});
+      for (const std::string& world : failing) d.note(fmt::format("fails when {}", world));
     }
   }
   return planned;
@@ -148,7 +148,7 @@ void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, c
   const kb::Model& model = compilation_.model();
   Diagnostic& d = diagnostics.error(fmt::format("no plan reaches `{}`", request.goal_text), request.goal.front().loc);
   if (!foe.build_all()) {
-    d.notes.push_back({"the FOE from this initial state could not be built completely", std::nullopt});
+    d.note("the FOE from this initial state could not be built completely");
     return;
   }
   reasoner::Reasoner& reasoner = foe.reasoner();
@@ -163,14 +163,13 @@ void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, c
       if (reasoner.store().get(foe.state(id).knowledge.description).contains(c)) knowing.push_back(foe::Foe::state_name(id));
     }
     if (knowing.empty()) {
-      d.notes.push_back({fmt::format("`{}` is known in no state reachable from the initial state", model.concept_name(c)),
-                         std::nullopt});
+      d.note(fmt::format("`{}` is known in no state reachable from the initial state", model.concept_name(c)));
     } else {
       if (knowing.size() > 5) knowing.resize(5), knowing.push_back("...");
-      d.notes.push_back({fmt::format("`{}` is known in {}", model.concept_name(c), fmt::join(knowing, ", ")), std::nullopt});
+      d.note(fmt::format("`{}` is known in {}", model.concept_name(c), fmt::join(knowing, ", ")));
     }
   }
-  d.notes.push_back({fmt::format("no reachable state knows all of the goal ({} states explored)", foe.size()), std::nullopt});
+  d.note(fmt::format("no reachable state knows all of the goal ({} states explored)", foe.size()));
 }
 
 std::string plan_outline(const plan::Step& step) {

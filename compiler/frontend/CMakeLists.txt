@@ -1,6 +1,6 @@
 # Front end: source files, diagnostics, the AST, and the parser driver
 # (includes, families) over the X3 grammar in grammars/kb.
-add_library(tino_diagnostics source.cpp diagnostics.cpp)
+add_library(tino_diagnostics source.cpp snippet.cpp diagnostics.cpp)
 target_include_directories(tino_diagnostics PUBLIC ${PROJECT_SOURCE_DIR}/compiler)
 target_link_libraries(tino_diagnostics PUBLIC fmt::fmt)
 

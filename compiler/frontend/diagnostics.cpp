@@ -4,12 +4,24 @@
 #include <fmt/format.h>
 #include <numeric>
 
+#include "frontend/snippet.hpp"
+
 namespace tino {
 
 Diagnostic& DiagnosticEngine::report(Severity severity, std::string message, std::optional<SourceLoc> loc) {
   if (severity == Severity::error) ++error_count_;
-  diagnostics_.push_back(Diagnostic{severity, std::move(message), loc, {}});
+  Diagnostic diagnostic;
+  diagnostic.severity = severity;
+  diagnostic.message = std::move(message);
+  diagnostic.loc = loc;
+  diagnostics_.push_back(std::move(diagnostic));
   return diagnostics_.back();
+}
+
+bool DiagnosticEngine::has_error_of(ErrorCategory category) const {
+  return std::any_of(diagnostics_.begin(), diagnostics_.end(), [&](const Diagnostic& d) {
+    return d.severity == Severity::error && d.category == category;
+  });
 }
 
 std::string DiagnosticEngine::position(const SourceLoc& loc) const {
@@ -23,53 +35,53 @@ namespace {
 std::string_view severity_name(Severity severity) {
   switch (severity) {
     case Severity::note: return "note";
+    case Severity::help: return "help";
     case Severity::warning: return "warning";
     case Severity::error: return "error";
   }
   return "error";
 }
 
-// The source line with a caret run under [begin, end), clipped to the line.
-std::string snippet(const SourceFile& file, const SourceLoc& loc) {
-  LineColumn start = file.line_column(loc.begin);
-  std::string_view line = file.line_text(start.line);
-  LineColumn stop = file.line_column(std::max(loc.end, loc.begin + 1));
-  std::uint32_t line_length = count_code_points(line);
-  std::uint32_t width = stop.line == start.line && stop.column > start.column ? stop.column - start.column
-                                                                             : std::max<std::uint32_t>(1, line_length + 1 - start.column);
-  std::string gutter(fmt::formatted_size("{}", start.line), ' ');
-  std::string caret_prefix;
-  // Keep tabs as tabs so that the caret lines up in a terminal.
-  std::uint32_t column = 1;
-  for (std::size_t i = 0; i < line.size() && column < start.column; ++i) {
-    if ((static_cast<unsigned char>(line[i]) & 0xC0U) == 0x80U) continue;
-    caret_prefix += line[i] == '\t' ? '\t' : ' ';
-    ++column;
-  }
-  return fmt::format("{0} |\n{1} | {2}\n{0} | {3}{4}\n", gutter, start.line, line, caret_prefix,
-                     std::string(std::max<std::uint32_t>(width, 1), '^'));
-}
-
 }  // namespace
 
+// "header\n  --> file:line:col\n" and the snippet; the arrow is indented by
+// the gutter's width, as rustc does.
+std::string DiagnosticEngine::render_located(std::string_view header, const SourceLoc& loc, std::string_view label) const {
+  const SourceFile& file = sources_->file(loc.file);
+  std::size_t gutter = snippet_gutter(file, loc);
+  std::string out = fmt::format("{}\n{}--> {}\n", header, std::string(gutter + 1, ' '), position(loc));
+  out += render_snippet(file, loc, label, gutter);
+  return out;
+}
+
 std::string DiagnosticEngine::render(const Diagnostic& d) const {
-  std::string out = fmt::format("{}: {}\n", severity_name(d.severity), d.message);
+  std::string header = fmt::format("{}: {}", severity_name(d.severity), d.message);
+  if (!d.loc) header += '\n';
+  std::string out = d.loc ? render_located(header, *d.loc, d.label) : header;
+  std::size_t gutter = d.loc ? snippet_gutter(sources_->file(d.loc->file), *d.loc) : 0;
+  std::string indent(gutter + 1, ' ');
   if (d.loc) {
-    const SourceFile& file = sources_->file(d.loc->file);
-    LineColumn lc = file.line_column(d.loc->begin);
-    out += fmt::format("  --> {}:{}:{}\n", file.path(), lc.line, lc.column);
-    out += snippet(file, *d.loc);
+    // An included file's error says how the file came in, innermost first.
+    for (auto site = sources_->file(d.loc->file).included_from(); site;
+         site = sources_->file(site->file).included_from()) {
+      const SourceFile& including = sources_->file(site->file);
+      out += fmt::format("{}= note: included from {}:{}\n", indent, including.path(), including.line_column(site->begin).line);
+    }
+  }
+  std::vector<const DiagnosticNote*> located;
+  for (const DiagnosticNote& note : d.notes) {
+    if (note.loc) {
+      located.push_back(&note);
+    } else {
+      out += fmt::format("{}= {}: {}\n", indent, severity_name(note.kind), note.message);
+    }
   }
   if (d.loc && d.loc->expansion != 0) {
     const Expansion& e = sources_->expansion(d.loc->expansion);
-    out += fmt::format("  = note: in the family expanded at {} with {}\n", position(e.family), e.bindings);
+    out += render_located("note: in this expansion of the family", e.family, fmt::format("with {}", e.bindings));
   }
-  for (const DiagnosticNote& note : d.notes) {
-    if (note.loc) {
-      out += fmt::format("  = {} (at {})\n", note.message, position(*note.loc));
-    } else {
-      out += fmt::format("  = {}\n", note.message);
-    }
+  for (const DiagnosticNote* note : located) {
+    out += render_located(fmt::format("{}: {}", severity_name(note->kind), note->message), *note->loc, note->label);
   }
   return out;
 }

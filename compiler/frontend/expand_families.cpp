@@ -177,7 +177,7 @@ class Expander {
         for (const auto& b : bindings) names.push_back(b.first);
         if (Diagnostic* d = report_once(loc, fmt::format("unknown family variable `${}`", variable), expansion)) {
           if (auto close = closest_name(variable, names)) {
-            d->notes.push_back({fmt::format("help: did you mean `${}`?", *close), std::nullopt});
+            d->help(fmt::format("did you mean `${}`?", *close));
           }
         }
         return std::nullopt;

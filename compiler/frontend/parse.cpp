@@ -57,10 +57,13 @@ struct FileText {
   std::string error;  // empty if read
 };
 
+// Reads a regular file, or a pipe, FIFO or terminal as `-` would be read
+// (`tinoc <(generate-kb)`).
 FileText read_file(const fs::path& path) {
   std::error_code ec;
-  if (fs::is_directory(path, ec)) return {{}, "it is a directory"};
-  if (fs::exists(path, ec) && !fs::is_regular_file(path, ec)) return {{}, "it is not a regular file"};
+  fs::file_status status = fs::status(path, ec);
+  if (fs::is_directory(status)) return {{}, "it is a directory"};
+  if (fs::is_socket(status) || fs::is_block_file(status)) return {{}, "it is neither a file nor a pipe"};
   std::ifstream in(path, std::ios::binary);
   if (!in) return {{}, std::strerror(errno)};
   std::ostringstream out;
@@ -85,7 +88,7 @@ class KbReader {
 
   void read(FileId file, const fs::path& identity, std::vector<ast::Statement>& out) {
     read_.insert(identity);
-    chain_.push_back({identity, sources_.file(file).path()});
+    chain_.push_back({identity, sources_.file(file).path(), file});
     std::vector<ast::Statement> statements =
         expand_families(parse_statements(file, sources_, diagnostics_), sources_, diagnostics_);
     for (ast::Statement& statement : statements) {
@@ -112,11 +115,13 @@ class KbReader {
 
     auto in_chain = std::find_if(chain_.begin(), chain_.end(), [&](const auto& link) { return link.identity == identity; });
     if (in_chain != chain_.end()) {
-      std::string chain;
-      for (auto link = in_chain; link != chain_.end(); ++link) chain += fmt::format("`{}` → ", link->display);
-      chain += fmt::format("`{}`", in_chain->display);
+      // Each file of the cycle, and the include that leads on to the next.
       Diagnostic& d = diagnostics_.error(fmt::format("`{}` includes itself", in_chain->display), include.loc);
-      d.notes.push_back({"note: the include chain is " + chain, std::nullopt});
+      for (auto link = in_chain; link + 1 != chain_.end(); ++link) {
+        d.note(fmt::format("`{}` includes `{}`", link->display, link[1].display),
+               sources_.file(link[1].file).included_from());
+      }
+      d.label = "this include closes the cycle";
       return;
     }
     if (read_.contains(identity)) return;  // already read on another path: once is enough
@@ -126,13 +131,14 @@ class KbReader {
       diagnostics_.error(fmt::format("cannot open included file `{}`: {}", include.path, file.error), include.loc);
       return;
     }
-    FileId id = sources_.add(target.string(), std::move(file.text));
+    FileId id = sources_.add(target.string(), std::move(file.text), include.loc);
     read(id, identity, out);
   }
 
   struct Link {
     fs::path identity;
     std::string display;
+    FileId file = 0;
   };
   SourceManager& sources_;
   DiagnosticEngine& diagnostics_;

@@ -1,9 +1,12 @@
 #pragma once
 // Source text of the KB files a compilation reads, with a line table per file
 // so that a byte offset maps to line and column (columns count code points,
-// so a caret lands under a Unicode operator such as `⊓`).
+// so a caret lands under a Unicode operator such as `⊓`). A line ends at
+// `\n`, `\r\n` or a lone `\r` (old Mac files, and the only reading under
+// which every offset of a file lies on exactly one line).
 
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -30,19 +33,33 @@ struct LineColumn {
   std::uint32_t column = 1;  // 1-based, in code points
 };
 
+// Byte offsets [begin, end) of one line's text, its terminator excluded.
+struct LineBounds {
+  std::uint32_t begin = 0;
+  std::uint32_t end = 0;
+};
+
 class SourceFile {
  public:
-  SourceFile(std::string path, std::string text);
+  SourceFile(std::string path, std::string text, std::optional<SourceLoc> included_from = {});
 
   const std::string& path() const { return path_; }
   std::string_view text() const { return text_; }
+  // Where an `include` brought this file in; none for a file named on the
+  // command line.
+  const std::optional<SourceLoc>& included_from() const { return included_from_; }
+  // Offsets past the end of the text are clamped to it.
   LineColumn line_column(std::uint32_t offset) const;
-  // The text of a 1-based line, without its newline.
+  std::uint32_t line_count() const { return static_cast<std::uint32_t>(line_starts_.size()); }
+  // Bounds of a 1-based line (clamped to the last line).
+  LineBounds line_bounds(std::uint32_t line) const;
+  // The text of a 1-based line, without its line terminator.
   std::string_view line_text(std::uint32_t line) const;
 
  private:
   std::string path_;
   std::string text_;
+  std::optional<SourceLoc> included_from_;
   std::vector<std::uint32_t> line_starts_;
 };
 
@@ -58,7 +75,7 @@ class SourceManager {
  public:
   SourceManager() { expansions_.push_back({}); }  // index 0 means "not expanded"
 
-  FileId add(std::string path, std::string text);
+  FileId add(std::string path, std::string text, std::optional<SourceLoc> included_from = {});
   const SourceFile& file(FileId id) const { return files_.at(id); }
   std::size_t size() const { return files_.size(); }
 

@@ -52,7 +52,7 @@ bool check_tbox_acyclic(const Model& model, DiagnosticEngine& diagnostics) {
         Diagnostic& d = diagnostics.error(fmt::format("cycle in the TBox: {}", fmt::join(names, " uses ")),
                                           model.concepts[next].loc);
         for (auto it = start; it != stack.end(); ++it) {
-          d.notes.push_back({fmt::format("`{}` is defined here", model.concept_name(*it)), model.concepts[*it].loc});
+          d.note(fmt::format("`{}` is defined here", model.concept_name(*it)), model.concepts[*it].loc);
         }
       } else if (mark[next] == Mark::unvisited) {
         mark[next] = Mark::on_stack;

@@ -107,7 +107,7 @@ class Elaborator {
       id = it->second;
       if (model_.concepts[id].kind == ConceptKind::defined) {
         diagnostics_.error(fmt::format("sensed proposition `{}` must be primitive, but it is defined", name.text), name.loc)
-            .notes.push_back({"defined here", model_.concepts[id].loc});
+            .note("defined here", model_.concepts[id].loc);
       }
     }
     if (!model_.concepts[id].sensed_by) model_.concepts[id].sensed_by = action;
@@ -180,13 +180,13 @@ class Elaborator {
   ConceptId add_concept(const std::string& name, ConceptKind kind, SourceLoc loc) {
     ConceptId id = static_cast<ConceptId>(model_.concepts.size());
     model_.concept_by_name.emplace(name, id);
-    model_.concepts.push_back({name, kind, loc, std::nullopt, std::nullopt});
+    model_.concepts.push_back({name, kind, loc, std::nullopt);
     return id;
   }
 
   void duplicate(std::string_view what, const ast::Identifier& name, SourceLoc first) {
     diagnostics_.error(fmt::format("duplicate definition of {} `{}`", what, name.text), name.loc)
-        .notes.push_back({"first defined here", first});
+        .note("first defined here", first);
   }
 
   // ---- pass 2: definitions, rules, assertions ------------------------------
@@ -213,7 +213,7 @@ class Elaborator {
       if (!id) continue;
       if (model_.concepts[*id].kind == ConceptKind::defined) {
         diagnostics_.error(fmt::format("`disjoint` needs primitive concepts, but `{}` is defined", name.text), name.loc)
-            .notes.push_back({"defined here", model_.concepts[*id].loc});
+            .note("defined here", model_.concepts[*id].loc);
         continue;
       }
       group.push_back(*id);
@@ -247,7 +247,7 @@ class Elaborator {
                                      [&](const All& all) { return !model_.roles[all.role].is_action(); });
     if (changes_state) {
       diagnostics_.error("a rule that tests `notₖ` may only conclude `∃ₖ R` and `∀R.C` over actions", rule.loc)
-          .notes.push_back({"help: its conclusions would make what a state knows depend on the order rules fire in", std::nullopt});
+          .help("its conclusions would make what a state knows depend on the order rules fire in");
     }
   }
 
@@ -257,7 +257,7 @@ class Elaborator {
     const Action& sensing = model_.actions[*action];
     if (sensing.kind != ActionKind::sensing) {
       diagnostics_.error(fmt::format("`sense` needs a sensing action, but `{}` is a moving action", s.action.text), s.action.loc)
-          .notes.push_back({"declared here", sensing.loc});
+          .note("declared here", sensing.loc);
       return;
     }
     Expr condition = resolver_.resolve(s.condition, ExpressionResolver::Side::rule_lhs);
@@ -305,7 +305,7 @@ class Elaborator {
         diagnostics_.error(fmt::format("`{}` has no negation concept, so the disjunction cannot be expressed as rules",
                                        alternative.name.text),
                            alternative.loc)
-            .notes.push_back({"help: only sensed propositions and their negations can appear in a disjunction", std::nullopt});
+            .help("only sensed propositions and their negations can appear in a disjunction");
         continue;
       }
       alternatives.push_back(*id);
@@ -328,7 +328,7 @@ class Elaborator {
   void define_statement(const ast::Init& s) {
     if (model_.init) {
       diagnostics_.error("the initial state is described twice", s.loc)
-          .notes.push_back({"first described here", model_.init->loc});
+          .note("first described here", model_.init->loc);
       return;
     }
     model_.init = resolver_.resolve(s.description, ExpressionResolver::Side::plain);

@@ -105,7 +105,7 @@ void ExpressionResolver::add_term(Expr& expr, const ast::Fills& term, Side) {
     diagnostics_.error(fmt::format("`∃{}.{{{}}}` over an action is not supported: actions make their successor states with `∃ₖ`",
                                    term.role.name.text, term.individual.text),
                        term.loc)
-        .notes.push_back({"help: write `∃ₖ " + term.role.name.text + "` and the action's effects with `∀`", std::nullopt});
+        .help("write `∃ₖ " + term.role.name.text + "` and the action's effects with `∀`");
     return;
   }
   expr.fills.emplace_back(roles->front(), *individual);
@@ -201,7 +201,7 @@ std::optional<IndividualId> ExpressionResolver::lookup_individual(const ast::Ide
 void ExpressionResolver::unknown(std::string_view what, const ast::Identifier& name, const std::vector<std::string>& candidates) {
   Diagnostic& d = diagnostics_.error(fmt::format("unknown {} `{}`", what, name.text), name.loc);
   if (auto close = closest_name(name.text, candidates)) {
-    d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
+    d.help(fmt::format("did you mean `{}`?", *close));
   }
 }
 

@@ -28,7 +28,7 @@ struct skipper_parser : x3::parser<skipper_parser> {
       if (c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v') {
         ++first;
       } else if (c == '/' && first + 1 != last && first[1] == '/') {
-        while (first != last && *first != '\n') ++first;
+        while (first != last && *first != '\n' && *first != '\r') ++first;
       } else if (c == '/' && first + 1 != last && first[1] == '*') {
         Iterator const comment = first;
         first += 2;

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "frontend/snippet.hpp"
+
 namespace tino::kb {
 namespace {
 
@@ -179,8 +181,8 @@ Unexpected describe_unexpected(char const* p, char const* end) {
 void report_unexpected(ParseState& state, char const* at, std::optional<std::string> expected) {
   Unexpected unexpected = describe_unexpected(at, state.end);
   Diagnostic& d = state.diagnostics.error(std::move(unexpected.message), state.loc(at, at + unexpected.length));
-  if (unexpected.replacement) d.notes.push_back({fmt::format("help: write {}", *unexpected.replacement), std::nullopt});
-  if (expected) d.notes.push_back({"note: expected " + *expected, std::nullopt});
+  if (unexpected.replacement) d.help(fmt::format("write {}", *unexpected.replacement));
+  if (expected) d.note("expected " + *expected);
 }
 
 }  // namespace
@@ -210,8 +212,9 @@ void report_expected(ParseState& state, char const* where, std::string_view whic
   if (previous.empty()) {
     replace_all(expected, " after `{prev}`", "");
   }
-  replace_all(expected, "{prev}", previous);
-  replace_all(expected, "{next}", next_token);
+  // Quoted KB text is escaped: a control byte must not reach the terminal.
+  replace_all(expected, "{prev}", escape_for_terminal(previous));
+  replace_all(expected, "{next}", escape_for_terminal(next_token));
 
   if (next < state.end && !is_token_start(next, state.end)) {
     report_unexpected(state, next, expected);
@@ -227,22 +230,20 @@ void report_expected(ParseState& state, char const* where, std::string_view whic
     // token it should follow, not at the start of the next line.
     Diagnostic& d = state.diagnostics.error(std::move(message), state.loc(previous_end, previous_end));
     if (next_token == "+" || next_token == "-" || next_token == "⁺" || next_token == "⁻") {
-      d.notes.push_back({fmt::format("help: write a sensing outcome right after the action's name, without a "
+      d.help(fmt::format("write a sensing outcome right after the action's name, without a "
                                      "space: `{}{}`",
-                                     previous, next_token),
-                         std::nullopt});
+                                     previous, next_token));
     }
     std::string_view keyword = statement_keyword(state.begin, where);
     if ((keyword == "moving" || keyword == "sensing") &&
         (next_token == "=" || next_token == "cost" || next_token == "prior")) {
-      d.notes.push_back({"help: the optional parts of an action come in this order: `= Behavior(...)`, "
-                         "`cost N`, `prior P` (sensing only)",
-                         std::nullopt});
+      d.help("the optional parts of an action come in this order: `= Behavior(...)`, "
+                         "`cost N`, `prior P` (sensing only)");
     }
     return;
   }
   if (is_reserved_word(next_token) && (expected.starts_with("a ") || expected.starts_with("an "))) {
-    message += fmt::format(", but `{}` is a reserved word", next_token);
+    message += fmt::format(", but `{}` is a reserved word", next_token);  // a word: nothing to escape
   }
   Diagnostic& d = state.diagnostics.error(std::move(message), state.loc(next, next + next_token.size()));
   // `Concept A;` or `sensng S ...` reads as a concept expression that lacks
@@ -252,7 +253,7 @@ void report_expected(ParseState& state, char const* where, std::string_view whic
                                                       "sensing", "sense", "persist", "init", "goal",
                                                       "include", "for"};
     if (auto keyword = closest_name(std::string(previous), keywords)) {
-      d.notes.push_back({fmt::format("help: did you mean the keyword `{}`?", *keyword), std::nullopt});
+      d.help(fmt::format("did you mean the keyword `{}`?", *keyword));
     }
   }
 }

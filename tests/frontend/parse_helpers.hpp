@@ -53,6 +53,11 @@ struct Parsed {
   }
 };
 
+// A note as the user reads it: "help: did you mean ...?".
+inline std::string shown(const tino::DiagnosticNote& note) {
+  return fmt::format("{}: {}", note.kind == tino::Severity::help ? "help" : "note", note.message);
+}
+
 inline std::unique_ptr<Parsed> parse(std::string text, std::string path = "test.kb") {
   auto parsed = std::make_unique<Parsed>();
   parsed->kb = tino::parse_kb_text(std::move(path), std::move(text), parsed->sources, parsed->diagnostics);

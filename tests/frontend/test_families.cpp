@@ -81,8 +81,12 @@ TEST_CASE("an unknown variable is an error at the name, once, with the expansion
         "  |\n"
         "3 |   C$D ≤ X$Dd;\n"
         "  |         ^^^^\n"
-        "  = note: in the family expanded at test.kb:2:1 with D = 1\n"
-        "  = help: did you mean `$D`?\n");
+        "  = help: did you mean `$D`?\n"
+        "note: in this expansion of the family\n"
+        "  --> test.kb:2:1\n"
+        "  |\n"
+        "2 | for D in 1, 2 {\n"
+        "  | ^^^^^^^^^^^^^^^ with D = 1\n");
 }
 
 TEST_CASE("`$X` outside a family, or expanding to something that is not a name") {
@@ -111,7 +115,11 @@ TEST_CASE("a family that expands to a name clash") {
         "  |\n"
         "3 |   Room$X ≤ Room;\n"
         "  |   ^^^^^^\n"
-        "  = note: in the family expanded at test.kb:2:1 with X = 1\n");
+        "note: in this expansion of the family\n"
+        "  --> test.kb:2:1\n"
+        "  |\n"
+        "2 | for X in 1, 1 {\n"
+        "  | ^^^^^^^^^^^^^^^ with X = 1\n");
 
   // A name that does not use every variable clashes between rows.
   CHECK(parse("for D, R in (2, 10), (3, 10) { moving Enter$R; }")->messages() ==

@@ -80,8 +80,15 @@ TEST_CASE("a file that includes itself, directly or through a chain") {
   const tino::Diagnostic& d = chain->diagnostics.diagnostics()[0];
   CHECK(d.message == "`" + a + "` includes itself");
   CHECK(chain->diagnostics.position(*d.loc) == c + ":1:1");
-  REQUIRE(d.notes.size() == 1);
-  CHECK(d.notes[0].message == "note: the include chain is `" + a + "` → `" + b + "` → `" + c + "` → `" + a + "`");
+  // The chain, each include with its line.
+  REQUIRE(d.notes.size() == 2);
+  CHECK(d.notes[0].message == "`" + a + "` includes `" + b + "`");
+  CHECK(chain->diagnostics.position(*d.notes[0].loc) == a + ":1:1");
+  CHECK(d.notes[1].message == "`" + b + "` includes `" + c + "`");
+  CHECK(chain->diagnostics.position(*d.notes[1].loc) == b + ":2:1");
+  std::string shown = chain->diagnostics.render();
+  CHECK(shown.find("= note: included from " + b + ":2\n") != std::string::npos);
+  CHECK(shown.find("= note: included from " + a + ":1\n") != std::string::npos);
   CHECK(chain->source() == "concept B;\nconcept C;\nconcept A;\n");
 }
 

@@ -75,9 +75,9 @@ TEST_CASE("a misspelt statement keyword gets a hint") {
   const auto& d = p->diagnostics.diagnostics();
   REQUIRE(d.size() == 2);
   REQUIRE(d[0].notes.size() == 1);
-  CHECK(d[0].notes[0].message == "help: did you mean the keyword `concept`?");
+  CHECK(shown(d[0].notes[0]) == "help: did you mean the keyword `concept`?");
   REQUIRE(d[1].notes.size() == 1);
-  CHECK(d[1].notes[0].message == "help: did you mean the keyword `sensing`?");
+  CHECK(shown(d[1].notes[0]) == "help: did you mean the keyword `sensing`?");
   CHECK(parse("Corridor1;")->diagnostics.diagnostics().at(0).notes.empty());
 }
 
@@ -91,10 +91,10 @@ TEST_CASE("hints for a spaced sensing outcome, action parts out of order, a list
   const auto& d = p->diagnostics.diagnostics();
   REQUIRE(d.size() == 3);
   REQUIRE(d[0].notes.size() == 1);
-  CHECK(d[0].notes[0].message ==
+  CHECK(shown(d[0].notes[0]) ==
         "help: write a sensing outcome right after the action's name, without a space: `SenseOpenDoor4+`");
   REQUIRE(d[1].notes.size() == 1);
-  CHECK(d[1].notes[0].message ==
+  CHECK(shown(d[1].notes[0]) ==
         "help: the optional parts of an action come in this order: `= Behavior(...)`, `cost N`, `prior P` "
         "(sensing only)");
   CHECK(d[2].notes.empty());
@@ -131,7 +131,7 @@ TEST_CASE("stray bytes and invalid UTF-8 are unexpected characters, never a cras
   auto p = parse("A ≤ é;");
   REQUIRE(p->diagnostics.diagnostics().size() == 1);
   REQUIRE(p->diagnostics.diagnostics()[0].notes.size() == 1);
-  CHECK(p->diagnostics.diagnostics()[0].notes[0].message == "note: expected a concept expression after `≤`");
+  CHECK(shown(p->diagnostics.diagnostics()[0].notes[0]) == "note: expected a concept expression after `≤`");
 }
 
 TEST_CASE("symbols of other notations get a hint at what to write instead") {
@@ -145,10 +145,10 @@ TEST_CASE("symbols of other notations get a hint at what to write instead") {
   const auto& d = p->diagnostics.diagnostics();
   REQUIRE(d.size() == 4);
   REQUIRE(d[0].notes.size() == 2);
-  CHECK(d[0].notes[0].message == "help: write `≤`, `⊑` or `<=` for a specialization");
-  CHECK(d[1].notes[0].message == "help: write `↦` or `->` for a rule");
-  CHECK(d[2].notes[0].message == "help: write straight double quotes `\"` around a file name");
-  CHECK(d[3].notes[0].message == "help: write a plain space");
+  CHECK(shown(d[0].notes[0]) == "help: write `≤`, `⊑` or `<=` for a specialization");
+  CHECK(shown(d[1].notes[0]) == "help: write `↦` or `->` for a rule");
+  CHECK(shown(d[2].notes[0]) == "help: write straight double quotes `\"` around a file name");
+  CHECK(shown(d[3].notes[0]) == "help: write a plain space");
 }
 
 TEST_CASE("a UTF-8 byte order mark at the start of a file is skipped") {
