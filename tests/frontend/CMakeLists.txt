@@ -7,5 +7,6 @@ tino_add_test(test_frontend
     test_families.cpp
     test_includes.cpp
     test_two_doors.cpp
+    test_snippets.cpp
   LIBS tino_frontend
   LABELS frontend)
