@@ -61,7 +61,7 @@ std::optional<Run> run(const bench::BuildingSpec& spec, bool whole_foe, bool rel
     result.limit = true;
     return result;
   }
-  planner::Planner search(foe, {reasoner.normalize(model.goals.front().goal)}, worlds, {relevance});
+  planner::Planner search(foe, {reasoner.normalize(model.goals.front().alternatives.front())}, worlds, {relevance});
   if (!search.plan(0, result.value)) result.limit = true;
   result.plan_seconds = seconds_since(start);
   result.stats = search.stats();
@@ -84,6 +84,15 @@ bool same_value(const planner::Value& a, const planner::Value& b) {
          std::abs(a.worst_cost - b.worst_cost) < 1e-9;
 }
 
+// Writes `text` to `path`, or says why it could not.
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  out.close();
+  if (!out) fmt::print(stderr, "bench_planner: cannot write `{}`\n", path);
+  return static_cast<bool>(out);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,7 +105,8 @@ int main(int argc, char** argv) {
   app.add_option("--persistent", persistent_sizes, "corridor counts for mode (b)");
   app.add_option("--forgotten", forgotten_sizes, "corridor counts for mode (a)");
   app.add_option("--exhaustive-up-to", exhaustive_up_to, "also run the search without the relevance analysis up to this N");
-  app.add_option("--write", write_dir, "write each instance's KB and FOND PDDL to this directory");
+  app.add_option("--write", write_dir, "write each instance's KB and FOND PDDL to this directory")
+      ->check(CLI::ExistingDirectory);
   CLI11_PARSE(app, argc, argv);
 
   int failures = 0;
@@ -113,7 +123,10 @@ int main(int argc, char** argv) {
   auto write_instance = [&](const bench::BuildingSpec& spec, const std::string& name) {
     if (write_dir.empty()) return;
     const std::string kb = bench::office_building_kb(spec);
-    std::ofstream(fmt::format("{}/{}.kb", write_dir, name)) << kb;
+    if (!write_file(fmt::format("{}/{}.kb", write_dir, name), kb)) {
+      ++failures;
+      return;
+    }
     driver::Compilation compilation;
     if (!compilation.parse_text(name + ".kb", kb) || !compilation.elaborate() || !compilation.reason()) {
       ++failures;
@@ -124,10 +137,12 @@ int main(int argc, char** argv) {
     try {
       // A bounded clash check: the buildings have no clash (tests/fond checks small ones whole).
       fond::FondPddl pddl = fond::emit_fond_pddl(reasoner, reasoner.store().get(reasoner.normalize(*model.init)),
-                                                 {reasoner.normalize(model.goals.front().goal)}, name,
+                                                 {reasoner.normalize(model.goals.front().alternatives.front())}, name,
                                                  {name + ".kb", "GoalRoom", "Corridor1", 2'000});
-      std::ofstream(fmt::format("{}/{}-domain.pddl", write_dir, name)) << pddl.domain;
-      std::ofstream(fmt::format("{}/{}-problem.pddl", write_dir, name)) << pddl.problem;
+      if (!write_file(fmt::format("{}/{}-domain.pddl", write_dir, name), pddl.domain) ||
+          !write_file(fmt::format("{}/{}-problem.pddl", write_dir, name), pddl.problem)) {
+        ++failures;
+      }
     } catch (const fond::FondError& error) {
       fmt::print("{}: fond-pddl: {}\n", name, error.what());
       ++failures;

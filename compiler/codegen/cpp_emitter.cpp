@@ -9,6 +9,7 @@
 #include "codegen/emit.hpp"
 #include "codegen/names.hpp"
 #include "codegen/plan_walk.hpp"
+#include "plan/probability.hpp"
 
 namespace tino::codegen {
 
@@ -81,8 +82,8 @@ std::string kb_namespace(const std::string& kb_name) { return "tino::generated::
 std::string plan_summary(const plan::ConditionalPlan& plan, const std::string& prefix) {
   std::string text = fmt::format("{}Goal: {}\n", prefix, one_line(plan.goal_text.empty() ? plan.goal_name : plan.goal_text));
   if (!plan.init_text.empty()) text += fmt::format("{}Initial state: {}\n", prefix, one_line(plan.init_text));
-  text += fmt::format("{}{} plan: success probability {:.4g}, expected cost {:.4g}, worst-case cost {:.4g}\n", prefix,
-                      plan.strong ? "Strong" : "Weak", plan.success_probability, plan.expected_cost,
+  text += fmt::format("{}{} plan: success probability {}, expected cost {:.4g}, worst-case cost {:.4g}\n", prefix,
+                      plan.strong ? "Strong" : "Weak", plan::probability_text(plan.success_probability), plan.expected_cost,
                       plan.worst_case_cost);
   constexpr std::size_t shown = 8;
   std::size_t failing = 0;

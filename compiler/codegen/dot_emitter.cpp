@@ -6,6 +6,7 @@
 #include "codegen/emit.hpp"
 #include "codegen/names.hpp"
 #include "codegen/plan_walk.hpp"
+#include "plan/probability.hpp"
 
 namespace tino::codegen {
 
@@ -84,9 +85,9 @@ std::string emit_plan_dot(const plan::ConditionalPlan& plan) {
   writer.branch(plan.root);
   std::string out = fmt::format("digraph {} {{\n", dot_string(activity_name(plan)));
   out += fmt::format("  label={};\n  labelloc=t;\n", dot_string(fmt::format(
-      "{}: goal {}{} ({}, success {:.4g})", activity_name(plan), one_line(plan.goal_text.empty() ? plan.goal_name : plan.goal_text),
+      "{}: goal {}{} ({}, success {})", activity_name(plan), one_line(plan.goal_text.empty() ? plan.goal_name : plan.goal_text),
       plan.init_text.empty() ? "" : " from " + one_line(plan.init_text), plan.strong ? "strong" : "weak",
-      plan.success_probability)));
+      plan::probability_text(plan.success_probability))));
   out += "  node [fontname=\"Helvetica\", fontsize=10];\n  edge [fontname=\"Helvetica\", fontsize=9];\n";
   out += writer.text();
   out += "}\n";

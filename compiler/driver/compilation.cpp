@@ -72,33 +72,45 @@ std::optional<kb::Expr> Compilation::resolve_expression(const std::string& origi
 }
 
 std::optional<std::vector<kb::Expr>> Compilation::resolve_goal(const std::string& origin, const std::string& text) {
-  // Split at top-level disjunction symbols; the parts are ordinary expressions.
-  std::vector<std::string> parts(1);
-  int depth = 0;
-  for (std::size_t i = 0; i < text.size(); ++i) {
-    char c = text[i];
-    depth += c == '(' ? 1 : c == ')' ? -1 : 0;
-    auto at = [&](std::string_view word) { return text.compare(i, word.size(), word) == 0; };
-    std::size_t skip = 0;
-    if (depth == 0) {
-      if (at("⊔")) skip = std::string_view("⊔").size();
-      else if (c == '|') skip = 1;
-      else if (at(" or ")) skip = 4;
-    }
-    if (skip > 0) {
-      parts.emplace_back();
-      i += skip - 1;
-    } else {
-      parts.back() += c;
-    }
-  }
+  auto parsed = parse_goal_text(origin, text, *sources_, *diagnostics_);
+  if (!parsed) return std::nullopt;
   std::vector<kb::Expr> alternatives;
-  for (const std::string& part : parts) {
-    auto expr = resolve_expression(origin, part);
-    if (!expr) return std::nullopt;
-    alternatives.push_back(std::move(*expr));
+  bool resolved = true;  // every alternative is resolved, so that each unknown name is reported
+  for (const ast::Conjunction& alternative : *parsed) {
+    auto expr = kb::resolve_expression(*model_, alternative, *diagnostics_);
+    resolved = resolved && expr.has_value();
+    if (expr) alternatives.push_back(std::move(*expr));
   }
+  if (!resolved) return std::nullopt;
   return alternatives;
+}
+
+bool Compilation::check_initial_state(const kb::Expr& init) {
+  reasoner::Knowledge closed = reasoner_->close_state(reasoner_->store().get(reasoner_->normalize(init)));
+  if (!closed.clash) return true;
+  const auto [first, second] = *closed.clash;
+  diagnostics_->error(fmt::format("the initial state is inconsistent: it knows both `{}` and `{}`, which are disjoint",
+                                  model_->concept_name(first), model_->concept_name(second)),
+                      init.loc)
+      .note(fmt::format("`{}` is declared here", model_->concept_name(first)), model_->concepts[first].loc)
+      .note(fmt::format("`{}` is declared here", model_->concept_name(second)), model_->concepts[second].loc);
+  return false;
+}
+
+foe::Foe& Compilation::foe_from(const kb::Expr& init, std::size_t max_states) {
+  reasoner::NfId root = reasoner_->normalize(init);
+  for (auto& [id, foe] : foes_) {
+    if (id == root) return *foe;
+  }
+  PhaseTimer timer(*this, "foe");
+  foes_.emplace_back(root, std::make_unique<foe::Foe>(*reasoner_, reasoner_->store().get(root), max_states));
+  return *foes_.back().second;
+}
+
+std::vector<const foe::Foe*> Compilation::foes() const {
+  std::vector<const foe::Foe*> out;
+  for (const auto& entry : foes_) out.push_back(entry.second.get());
+  return out;
 }
 
 bool Compilation::make_foe(const std::optional<kb::Expr>& init_override, bool build_whole, std::size_t max_states) {
@@ -107,35 +119,58 @@ bool Compilation::make_foe(const std::optional<kb::Expr>& init_override, bool bu
     diagnostics_->error("the KB has no initial state: write `init C;` or pass --init");
     return false;
   }
+  foe_ = &foe_from(*init, max_states);
   PhaseTimer timer(*this, "foe");
-  reasoner::NormalForm seed = reasoner_->store().get(reasoner_->normalize(*init));
-  foe_ = std::make_unique<foe::Foe>(*reasoner_, std::move(seed), max_states);
   if (build_whole) foe_->build_all();
   if (foe_->problem()) {
-    report_foe_problem(*foe_->problem(), *model_, *diagnostics_);
+    report_foe_problem(*foe_, *diagnostics_);
     return false;
   }
   return true;
 }
 
-void report_foe_problem(const foe::Problem& problem, const kb::Model& model, DiagnosticEngine& diagnostics) {
+void report_foe_problem(foe::Foe& foe, DiagnosticEngine& diagnostics) {
+  const foe::Problem& problem = *foe.problem();
+  const kb::Model& model = foe.reasoner().model();
   if (problem.kind == foe::Problem::Kind::state_limit) {
     diagnostics.error(fmt::format("the FOE grew past {} states; stopped", problem.limit))
+        .with_category(ErrorCategory::resource)
         .help("raise --max-states, or let sensed knowledge be forgotten by moving actions "
-                          "(fewer `persist` declarations) so the FOE stays small");
+              "(fewer `persist` declarations) so the FOE stays small");
     return;
   }
+  // The FOE that found the clash may have been built depth first (by the
+  // planner): a breadth-first FOE from the same initial state meets a
+  // clashing state first on a shortest path.
+  std::vector<kb::RoleId> shortest = problem.path;
+  if (!shortest.empty()) {
+    foe::Foe breadth_first(foe.reasoner(), foe.reasoner().store().get(foe.state(0).knowledge.description),
+                           foe::Foe::default_max_states);
+    breadth_first.build_all(foe::ExpansionOrder::breadth_first);
+    if (breadth_first.problem() && breadth_first.problem()->kind == foe::Problem::Kind::clash &&
+        breadth_first.problem()->path.size() < shortest.size()) {
+      shortest = breadth_first.problem()->path;
+    }
+  }
   std::vector<std::string> path;
-  for (kb::RoleId role : problem.path) path.push_back(model.role_name(role));
+  for (kb::RoleId role : shortest) path.push_back(model.role_name(role));
+  // Located at the action whose effect makes the clashing state.
+  std::optional<SourceLoc> last_action;
+  if (!shortest.empty()) {
+    const kb::Role& role = model.roles[shortest.back()];
+    if (role.action) last_action = model.actions[*role.action].loc;
+  }
   Diagnostic& d = diagnostics.error(fmt::format("the KB is inconsistent: a reachable state knows both `{}` and `{}`, which are disjoint",
                                                 model.concept_name(problem.clash.first),
-                                                model.concept_name(problem.clash.second)));
+                                                model.concept_name(problem.clash.second)),
+                                    last_action);
+  if (last_action) d.label = "this action's effects lead to the inconsistent state";
   d.note(path.empty() ? std::string("in the initial state")
-                                  : fmt::format("path from init: {}", fmt::join(path, ", ")));
+                      : fmt::format("a shortest path from init ({} actions): {}", path.size(), fmt::join(path, ", ")));
   d.note(fmt::format("`{}` is declared here", model.concept_name(problem.clash.first)),
-                     model.concepts[problem.clash.first].loc});
+         model.concepts[problem.clash.first].loc);
   d.note(fmt::format("`{}` is declared here", model.concept_name(problem.clash.second)),
-                     model.concepts[problem.clash.second].loc});
+         model.concepts[problem.clash.second].loc);
 }
 
 void Compilation::warn_unused_actions() {
@@ -145,7 +180,7 @@ void Compilation::warn_unused_actions() {
     for (kb::RoleId role : rule.rhs.kappas) enabled[role] = true;
   }
   std::vector<bool> used(model_->roles.size(), false);
-  for (foe::StateId id = 0; id < foe_->size(); ++id) {
+  for (foe::StateId id = 0; id < foe_->size(); ++id) {  // the current FOE, built whole
     for (const foe::Edge& edge : foe_->state(id).edges) used[edge.role] = true;
   }
   for (const kb::Action& action : model_->actions) {

@@ -36,12 +36,20 @@ class Compilation {
   bool reason();
   // A concept expression from the command line, resolved against the KB.
   std::optional<kb::Expr> resolve_expression(const std::string& origin, const std::string& text);
-  // A goal: a concept expression, or several joined by `⊔` (`or`, `|`) at the
-  // top level, reached when one of them is known (`OpenDoor4 ⊔ ClosedDoor4`:
-  // know whether Door4 is open, semantics.md section 4).
+  // A goal: concept expressions joined by `⊔` (`or`, `|`), with parentheses,
+  // reached when one alternative of its disjunctive normal form is known
+  // (`OpenDoor4 ⊔ ClosedDoor4`: know whether Door4 is open, semantics.md
+  // section 4).
   std::optional<std::vector<kb::Expr>> resolve_goal(const std::string& origin, const std::string& text);
-  // Creates the FOE rooted at `init` (the KB's init unless overridden);
-  // `build_whole` expands all of it.
+  // Reports an initial state that is inconsistent by itself (it knows two
+  // disjoint concepts once closed), at its location.
+  bool check_initial_state(const kb::Expr& init);
+  // The FOE rooted at `init`, made on first use and then shared by every
+  // stage of the run: the planner builds the part it needs, --dot/--json the
+  // rest, and every output numbers the states the same way.
+  foe::Foe& foe_from(const kb::Expr& init, std::size_t max_states);
+  // Makes foe_from(init) the current FOE (the KB's init unless overridden);
+  // `build_whole` expands all of it. Reports a clash or the state limit.
   bool make_foe(const std::optional<kb::Expr>& init_override, bool build_whole, std::size_t max_states);
   // Warnings that need the whole FOE: actions it never uses.
   void warn_unused_actions();
@@ -51,8 +59,11 @@ class Compilation {
   const ast::KnowledgeBase& ast() const { return ast_; }
   const kb::Model& model() const { return *model_; }
   reasoner::Reasoner& reasoner() { return *reasoner_; }
+  // The current FOE (make_foe).
   foe::Foe& foe() { return *foe_; }
   bool has_foe() const { return foe_ != nullptr; }
+  // Every FOE of the run, in the order they were made.
+  std::vector<const foe::Foe*> foes() const;
   const std::vector<PhaseTime>& times() const { return times_; }
   // The files named on the command line (not the ones they include).
   bool is_main_file(FileId file) const;
@@ -65,13 +76,16 @@ class Compilation {
   ast::KnowledgeBase ast_;
   std::optional<kb::Model> model_;
   std::unique_ptr<reasoner::Reasoner> reasoner_;  // refers to *model_
-  std::unique_ptr<foe::Foe> foe_;                 // refers to *reasoner_
+  // By the normal form of their initial state; each refers to *reasoner_.
+  std::vector<std::pair<reasoner::NfId, std::unique_ptr<foe::Foe>>> foes_;
+  foe::Foe* foe_ = nullptr;
   std::vector<PhaseTime> times_;
   std::vector<FileId> main_files_;
 };
 
-// Reports why an FOE stopped (a clash with its path, the state limit).
-void report_foe_problem(const foe::Problem& problem, const kb::Model& model, DiagnosticEngine& diagnostics);
+// Reports why an FOE stopped: the state limit, or a clash with a shortest
+// path from init to a state that has it.
+void report_foe_problem(foe::Foe& foe, DiagnosticEngine& diagnostics);
 
 // Scope timer that adds to a Compilation's phase times.
 class PhaseTimer {

@@ -21,7 +21,7 @@ bool OutputFiles::commit(DiagnosticEngine& diagnostics) {
       to_stdout += text;
       continue;
     }
-    fs::path target = fs::path(name).is_absolute() ? fs::path(name) : fs::path(directory_) / name;
+    fs::path target(name);
     std::error_code error;
     if (target.has_parent_path()) fs::create_directories(target.parent_path(), error);
     fs::path temporary = target;
@@ -30,7 +30,8 @@ bool OutputFiles::commit(DiagnosticEngine& diagnostics) {
     out << text;
     out.close();
     if (error || !out) {
-      diagnostics.error(fmt::format("cannot write `{}`{}", target.string(), error ? ": " + error.message() : ""));
+      diagnostics.error(fmt::format("cannot write `{}`{}", target.string(), error ? ": " + error.message() : ""))
+          .with_category(ErrorCategory::output);
       discard();
       return false;
     }
@@ -40,7 +41,8 @@ bool OutputFiles::commit(DiagnosticEngine& diagnostics) {
     std::error_code error;
     fs::rename(temporary, target, error);
     if (error) {
-      diagnostics.error(fmt::format("cannot write `{}`: {}", target.string(), error.message()));
+      diagnostics.error(fmt::format("cannot write `{}`: {}", target.string(), error.message()))
+          .with_category(ErrorCategory::output);
       discard();
       return false;
     }

@@ -1,8 +1,9 @@
 #pragma once
-// Output files written all or nothing: each is written to a temporary file
-// first and renamed into place only when every one of them could be
-// written, so a failed run never leaves a partial output. "-" is standard
-// output.
+// A run's output files, written all or nothing: the driver collects every
+// file of the run (plans, activities, FOE views) and commits them once, at
+// the end, when every step has succeeded. Each is written to a temporary file
+// first and renamed into place only when all of them could be written, so a
+// failed run leaves no partial output. "-" is standard output.
 
 #include <string>
 #include <utility>
@@ -14,13 +15,14 @@ namespace tino::driver {
 
 class OutputFiles {
  public:
-  explicit OutputFiles(std::string directory) : directory_(std::move(directory)) {}
-  // `name` is relative to the directory unless absolute.
-  void add(std::string name, std::string text) { files_.emplace_back(std::move(name), std::move(text)); }
+  // `path` is relative to the working directory unless absolute.
+  void add(std::string path, std::string text) { files_.emplace_back(std::move(path), std::move(text)); }
+  bool empty() const { return files_.empty(); }
+  // Writes every file; reports the first that cannot be written
+  // (ErrorCategory::output) and then writes none.
   bool commit(DiagnosticEngine& diagnostics);
 
  private:
-  std::string directory_;
   std::vector<std::pair<std::string, std::string>> files_;
 };
 

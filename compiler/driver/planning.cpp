@@ -5,6 +5,7 @@
 #include <chrono>
 #include <map>
 
+#include "plan/probability.hpp"
 #include "planner/conditional_plan.hpp"
 #include "planner/planner.hpp"
 
@@ -18,7 +19,6 @@ std::vector<PlannedGoal> PlanningStage::run(std::vector<GoalRequest> requests, c
   PhaseTimer timer(compilation_, "plan");
   std::vector<PlannedGoal> planned;
   worlds_ = std::make_unique<planner::WorldModel>(compilation_.reasoner());
-  foes_.clear();
   if (worlds_->error()) {
     compilation_.diagnostics().error(*worlds_->error());
     return planned;
@@ -42,24 +42,25 @@ std::vector<PlannedGoal> PlanningStage::run(std::vector<GoalRequest> requests, c
 
 // The thesis names an activity after what the goal adds to the initial
 // state: COND_PLAN_FOR_LightRoom10Off for Corridor1 ⊓ LightRoom10Off from
-// Corridor1.
+// Corridor1. A disjunctive goal keeps its structure:
+// Know_Lab_or_Store_and_OpenDoor5 for Lab ⊔ (Store ⊓ OpenDoor5).
 std::string PlanningStage::derive_name(const GoalRequest& request, const kb::Expr& init) {
   reasoner::Reasoner& reasoner = compilation_.reasoner();
   const reasoner::NormalForm& initial = reasoner.store().get(reasoner.normalize(init));
-  std::vector<std::string> parts;
-  for (const kb::Expr& alternative : request.goal) {
+  const kb::Model& model = compilation_.model();
+  auto name_of = [&](const kb::Expr& alternative, std::string_view separator) {
+    std::vector<std::string> added, all;
     for (kb::ConceptId c : alternative.atoms) {
-      if (!initial.contains(c)) parts.push_back(compilation_.model().concept_name(c));
+      all.push_back(model.concept_name(c));
+      if (!initial.contains(c)) added.push_back(model.concept_name(c));
     }
-  }
-  if (parts.empty()) {
-    for (const kb::Expr& alternative : request.goal) {
-      for (kb::ConceptId c : alternative.atoms) parts.push_back(compilation_.model().concept_name(c));
-    }
-  }
-  if (request.goal.size() > 1) return fmt::format("Know_{}", fmt::join(parts, "_or_"));
-  if (parts.empty()) parts.push_back("Goal");
-  return fmt::format("{}", fmt::join(parts, "_"));
+    if (all.empty()) all.push_back("Goal");
+    return fmt::format("{}", fmt::join(added.empty() ? all : added, separator));
+  };
+  if (request.goal.size() == 1) return name_of(request.goal.front(), "_");
+  std::vector<std::string> alternatives;
+  for (const kb::Expr& alternative : request.goal) alternatives.push_back(name_of(alternative, "_and_"));
+  return fmt::format("Know_{}", fmt::join(alternatives, "_or_"));
 }
 
 std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy,
@@ -76,17 +77,15 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
   for (const kb::Expr& alternative : request.goal) plan_request.goals.push_back(reasoner.normalize(alternative));
   plan_request.init = reasoner.store().get(reasoner.normalize(init));
 
-  // Goals from the same initial state share one FOE: it does not depend on
-  // the goal, and each search builds only what it reaches.
-  std::unique_ptr<foe::Foe>& shared = foes_[reasoner.normalize(init)];
-  if (!shared) shared = std::make_unique<foe::Foe>(reasoner, plan_request.init, max_states);
-  foe::Foe& foe = *shared;
+  // Goals from the same initial state share the run's FOE: it does not
+  // depend on the goal, and each search builds only what it reaches.
+  foe::Foe& foe = compilation_.foe_from(init, max_states);
   planner::Planner search(foe, plan_request.goals, *worlds_);
   planner::Value value;
   std::optional<planner::PlanTree> tree = foe.problem() ? std::nullopt : search.plan(0, value);
   if (!tree) {
     // The FOE stopped: a clash or the state limit.
-    if (foe.problem()) report_foe_problem(*foe.problem(), compilation_.model(), diagnostics);
+    if (foe.problem()) report_foe_problem(foe, diagnostics);
     return std::nullopt;
   }
   if (value.success <= 0) {
@@ -99,7 +98,8 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
   planned.goals = plan_request.goals;
   planned.init = plan_request.init;
   if (auto problem = planner::validate(planned.plan, plan_request, reasoner, *worlds_)) {
-    diagnostics.error(fmt::format("internal: the plan for `{}` fails validation: {}", request.goal_text, *problem));
+    diagnostics.error(fmt::format("internal: the plan for `{}` fails validation: {}", request.goal_text, *problem))
+        .with_category(ErrorCategory::internal);
     return std::nullopt;
   }
   // The search's own figures and the validation's must agree.
@@ -108,6 +108,7 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
     Diagnostic& d = diagnostics.error(fmt::format("internal: for `{}` the search promised success {} and cost {}, validation found {} and {}",
                                   request.goal_text, value.success, value.expected_cost,
                                   planned.plan.success_probability, planned.plan.expected_cost));
+    d.category = ErrorCategory::internal;
     for (const plan::WorldOutcome& row : planned.plan.worlds) {
       d.note(fmt::format("{}: {} at cost {}", planner::describe_world(row.world), row.success ? "success" : "FAIL", row.cost));
     }
@@ -122,20 +123,23 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
   planned.irrelevant_propositions = stats.irrelevant_propositions;
 
   if (!planned.plan.strong) {
-    std::vector<std::string> failing;
-    for (const plan::WorldOutcome& row : planned.plan.worlds) {
-      if (!row.success) failing.push_back(planner::describe_world(row.world));
-    }
+    std::string probability = plan::probability_text(planned.plan.success_probability);
     if (policy == PlanPolicy::strong) {
-      Diagnostic& d = diagnostics.error(fmt::format("no strong plan for `{}`: the best plan succeeds with probability {:.4g}",
-                                                    request.goal_text, planned.plan.success_probability));
-      for (const std::string& world : failing) d.note(fmt::format("fails when {}", world));
+      Diagnostic& d = diagnostics.error(fmt::format("no strong plan for `{}`: the best plan succeeds with probability {}",
+                                                    request.goal_text, probability));
+      d.category = ErrorCategory::no_plan;
+      for (const plan::World& world : planner::failure_conditions(planned.plan)) {
+        d.note(fmt::format("it fails when {}", planner::describe_world(world)));
+      }
+      d.help("drop --strong to accept the weak plan");
       return std::nullopt;
     }
     if (policy == PlanPolicy::best) {
-      Diagnostic& d = diagnostics.warning(fmt::format("the plan for `{}` is weak: it succeeds with probability {:.4g}",
-                                                      request.goal_text, planned.plan.success_probability));
-      for (const std::string& world : failing) d.note(fmt::format("fails when {}", world));
+      Diagnostic& d = diagnostics.warning(fmt::format("the plan for `{}` is weak: it succeeds with probability {}",
+                                                      request.goal_text, probability));
+      for (const plan::World& world : planner::failure_conditions(planned.plan)) {
+        d.note(fmt::format("it fails when {}", planner::describe_world(world)));
+      }
     }
   }
   return planned;
@@ -147,6 +151,7 @@ void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, c
   DiagnosticEngine& diagnostics = compilation_.diagnostics();
   const kb::Model& model = compilation_.model();
   Diagnostic& d = diagnostics.error(fmt::format("no plan reaches `{}`", request.goal_text), request.goal.front().loc);
+  d.category = ErrorCategory::no_plan;
   if (!foe.build_all()) {
     d.note("the FOE from this initial state could not be built completely");
     return;
@@ -185,10 +190,10 @@ std::string plan_outline(const plan::Step& step) {
 
 std::string plan_summary(const PlannedGoal& planned) {
   const plan::ConditionalPlan& plan = planned.plan;
-  std::string out = fmt::format("kind: {}\nsuccess probability: {:.4g}\n", plan.strong ? "strong" : "weak",
-                                plan.success_probability);
-  for (const plan::WorldOutcome& row : plan.worlds) {
-    if (!row.success) out += fmt::format("fails when: {}\n", planner::describe_world(row.world));
+  std::string out = fmt::format("kind: {}\nsuccess probability: {}\n", plan.strong ? "strong" : "weak",
+                                plan::probability_text(plan.success_probability));
+  for (const plan::World& world : planner::failure_conditions(plan)) {
+    out += fmt::format("fails when: {}\n", planner::describe_world(world));
   }
   out += fmt::format("expected cost: {:.4g}\nworst-case cost: {:.4g}\ntime: {:.3f} ms ({} beliefs, {} FOE states built",
                      plan.expected_cost, plan.worst_case_cost, planned.seconds * 1e3, planned.beliefs,

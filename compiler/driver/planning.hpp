@@ -60,7 +60,6 @@ class PlanningStage {
   Compilation& compilation_;
   std::string kb_name_, kb_path_;
   std::unique_ptr<planner::WorldModel> worlds_;
-  std::map<reasoner::NfId, std::unique_ptr<foe::Foe>> foes_;  // by initial state
 };
 
 // The listing tinoc prints for a plan's numbers: kind, probability, the

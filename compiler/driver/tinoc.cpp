@@ -42,9 +42,11 @@ struct Options {
   std::size_t max_states = foe::Foe::default_max_states;
 };
 
-int finish(Compilation& compilation, int code) {
+// Every run ends here: the diagnostics on standard error, and the exit code
+// their kinds call for (driver/exit_codes.hpp).
+int finish(Compilation& compilation) {
   std::cerr << compilation.diagnostics().render();
-  return compilation.diagnostics().has_errors() && code == driver::exit_success ? driver::exit_input_error : code;
+  return driver::exit_code_for(compilation.diagnostics());
 }
 
 void print_stats(Compilation& compilation) {
@@ -53,8 +55,18 @@ void print_stats(Compilation& compilation) {
                            "frame axioms kept implicit (persist): {}\n",
                            stats.concepts, compilation.model().roles.size(), compilation.model().actions.size(),
                            stats.rules, stats.implicit_frame_axioms);
-  if (compilation.has_foe()) {
-    std::cout << fmt::format("states: {}\nedges: {}\n", compilation.foe().size(), compilation.foe().edge_count());
+  // The FOEs as built: the planner builds only what its search reaches.
+  std::vector<const foe::Foe*> foes = compilation.foes();
+  if (!foes.empty()) {
+    std::size_t states = 0, edges = 0;
+    bool complete = true;
+    for (const foe::Foe* foe : foes) {
+      states += foe->size(), edges += foe->edge_count();
+      complete = complete && foe->complete();
+    }
+    std::cout << fmt::format("states: {}\nedges: {}\n", states, edges);
+    if (foes.size() > 1) std::cout << fmt::format("FOEs: {} (one per initial state)\n", foes.size());
+    if (!complete) std::cout << "FOE: partial, as far as planning built it (--dot or --json builds all of it)\n";
   }
   std::cout << fmt::format("normal forms: {}\n", compilation.reasoner().stats().normal_forms);
   for (const driver::PhaseTime& t : compilation.times()) {
@@ -67,11 +79,7 @@ void print_stats(Compilation& compilation) {
 std::optional<std::vector<driver::GoalRequest>> goal_requests(Compilation& compilation, const Options& options) {
   std::vector<driver::GoalRequest> requests;
   const std::string origin = "<command line>";
-  auto goal_text = [&](const std::vector<kb::Expr>& alternatives) {
-    std::vector<std::string> parts;
-    for (const kb::Expr& e : alternatives) parts.push_back(kb::to_string(compilation.model(), e));
-    return fmt::format("{}", fmt::join(parts, " ⊔ "));
-  };
+  auto goal_text = [&](const std::vector<kb::Expr>& alternatives) { return kb::to_string(compilation.model(), alternatives); };
   for (const std::string& text : options.goals) {
     auto goal = compilation.resolve_goal(origin, text);
     if (!goal) return std::nullopt;
@@ -87,7 +95,7 @@ std::optional<std::vector<driver::GoalRequest>> goal_requests(Compilation& compi
   if (!requests.empty()) return requests;
   for (const kb::Goal& goal : compilation.model().goals) {
     if (!compilation.is_main_file(goal.loc.file)) continue;  // an included KB's goals are its own
-    requests.push_back({goal.name, {goal.goal}, goal.from, goal.text, goal.from_text});
+    requests.push_back({goal.name, goal.alternatives, goal.from, goal.text, goal.from_text});
   }
   return requests;
 }
@@ -97,15 +105,19 @@ std::string kb_name_of(const std::string& path) {
   return std::filesystem::path(path).stem().string();
 }
 
-// Writes the plans' outputs: the C++ activities and the plan JSON always,
-// the others when --emit asks for them.
-bool write_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const Options& options, const std::string& dir,
-                        Compilation& compilation) {
+// The plans' outputs: the C++ activities and the plan JSON always, the
+// others when --emit asks for them. False after a diagnosed error.
+bool add_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const Options& options, const std::string& dir,
+                      Compilation& compilation, driver::OutputFiles& outputs) {
   DiagnosticEngine& diagnostics = compilation.diagnostics();
   std::vector<plan::ConditionalPlan> plans;
   for (const driver::PlannedGoal& p : planned) plans.push_back(p.plan);
   const std::string kb_name = plans.front().kb_name;
-  driver::OutputFiles files(dir);
+  struct InDirectory {
+    driver::OutputFiles& outputs;
+    const std::string& dir;
+    void add(const std::string& name, std::string text) { outputs.add((std::filesystem::path(dir) / name).string(), std::move(text)); }
+  } files{outputs, dir};
   // The emitters throw std::invalid_argument on a malformed plan: a bug of
   // the planner, reported by main() as an internal error.
   codegen::GeneratedFiles code = codegen::emit_cpp_activities(plans);
@@ -134,7 +146,7 @@ bool write_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const O
       }
     }
   }
-  return files.commit(diagnostics);
+  return true;
 }
 
 void print_validation(const plan::ConditionalPlan& plan) {
@@ -149,27 +161,38 @@ void print_validation(const plan::ConditionalPlan& plan) {
 
 int run(const Options& options) {
   Compilation compilation;
-  if (!compilation.parse(options.kb_paths)) return finish(compilation, driver::exit_input_error);
+  if (!compilation.parse(options.kb_paths)) return finish(compilation);
   if (std::find(options.emit.begin(), options.emit.end(), "ast") != options.emit.end()) {
     // What the parser understood, includes and families expanded.
     std::cout << ast::to_source(compilation.ast());
-    return finish(compilation, driver::exit_success);
+    return finish(compilation);
   }
-  if (!compilation.elaborate() || !compilation.reason()) {
-    return finish(compilation, driver::exit_input_error);
-  }
+  if (!compilation.elaborate() || !compilation.reason()) return finish(compilation);
   std::optional<kb::Expr> init = compilation.model().init;
   if (!options.init.empty()) {
     init = compilation.resolve_expression("<command line>", options.init);
-    if (!init) return finish(compilation, driver::exit_input_error);
+    if (!init) return finish(compilation);
   }
+  if (init && !compilation.check_initial_state(*init)) return finish(compilation);
   auto requests = goal_requests(compilation, options);
-  if (!requests) return finish(compilation, driver::exit_input_error);
+  if (!requests) return finish(compilation);
+  // The whole FOE is built only to be shown (or counted when there is no
+  // goal); planning builds the part it needs.
+  const bool wants_whole_foe = !options.dot_path.empty() || !options.json_path.empty() || requests->empty();
+  if (wants_whole_foe && !init) {
+    compilation.diagnostics()
+        .error(requests->empty() ? "the KB has no initial state and no goal: there is nothing to build"
+                                 : "--dot and --json show the FOE from the initial state, but the KB has no `init`")
+        .help("write `init C;` in the KB, or pass --init C");
+    return finish(compilation);
+  }
   if (options.check) {
     if (options.stats) print_stats(compilation);
-    return finish(compilation, driver::exit_success);
+    return finish(compilation);
   }
 
+  // Every file of the run is committed at the end, all or nothing.
+  driver::OutputFiles outputs;
   const std::string kb_name = kb_name_of(options.kb_paths.front());
   if (!requests->empty()) {
     driver::PlanPolicy policy = options.strong ? driver::PlanPolicy::strong
@@ -177,50 +200,42 @@ int run(const Options& options) {
                                                : driver::PlanPolicy::best;
     driver::PlanningStage stage(compilation, kb_name, options.kb_paths.front());
     std::vector<driver::PlannedGoal> planned = stage.run(*requests, init, policy, options.max_states);
-    if (compilation.diagnostics().has_errors()) return finish(compilation, driver::exit_input_error);
+    if (compilation.diagnostics().has_errors()) return finish(compilation);
     for (const driver::PlannedGoal& p : planned) {
       std::cout << codegen::render_plan_listing(p.plan) << driver::plan_summary(p);
       if (options.validate) print_validation(p.plan);
       std::cout << "\n";
     }
     std::string dir = options.output_dir.empty() ? fmt::format("generated/{}", kb_name) : options.output_dir;
-    if (!write_plan_outputs(planned, options, dir, compilation)) {
-      return finish(compilation, driver::exit_input_error);
-    }
+    if (!add_plan_outputs(planned, options, dir, compilation, outputs)) return finish(compilation);
   }
 
-  bool wants_foe = !options.dot_path.empty() || !options.json_path.empty() || options.stats || requests->empty();
-  if (wants_foe) {
-    if (!compilation.make_foe(init, /*build_whole=*/true, options.max_states)) {
-      return finish(compilation, driver::exit_input_error);
-    }
+  if (wants_whole_foe) {
+    // The FOE the planner started, completed: its states keep their numbers.
+    if (!compilation.make_foe(init, /*build_whole=*/true, options.max_states)) return finish(compilation);
     compilation.warn_unused_actions();
     foe::OutputOptions output{options.kb_paths.front(), std::nullopt, {}};
     if (!requests->empty() && !requests->front().from) {
       output.goal = compilation.reasoner().normalize(requests->front().goal.front());
       output.goal_text = requests->front().goal_text;
     }
-    driver::OutputFiles files(".");
-    if (!options.dot_path.empty()) files.add(options.dot_path, foe::to_dot(compilation.foe(), output));
-    if (!options.json_path.empty()) files.add(options.json_path, foe::to_json(compilation.foe(), output));
-    if (!files.commit(compilation.diagnostics())) return finish(compilation, driver::exit_input_error);
+    if (!options.dot_path.empty()) outputs.add(options.dot_path, foe::to_dot(compilation.foe(), output));
+    if (!options.json_path.empty()) outputs.add(options.json_path, foe::to_json(compilation.foe(), output));
     if (requests->empty() && options.dot_path.empty() && options.json_path.empty() && !options.stats) {
       std::cout << fmt::format("FOE of {}: {} states, {} edges (no goal: give --goal, or --dot/--json to see it)\n",
                                options.kb_paths.front(), compilation.foe().size(), compilation.foe().edge_count());
     }
   }
+  if (!outputs.commit(compilation.diagnostics())) return finish(compilation);
   if (options.stats) print_stats(compilation);
-  return finish(compilation, driver::exit_success);
+  return finish(compilation);
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  CLI::App app{"tinoc: compiles a Tino knowledge base into its first-order extension, conditional plans and C++ activities"};
+// Every option of tinoc, in one place.
+void add_options(CLI::App& app, Options& options) {
   app.set_version_flag("--version", "tinoc 0.1.0");
-  Options options;
   app.add_option("kb", options.kb_paths, "KB files, read as one KB in order (- reads standard input)")->required();
-  app.add_option("--goal", options.goals, "plan for this goal concept, e.g. Room12 or 'Corridor1 ⊓ LightRoom10Off' (repeatable)");
+  app.add_option("--goal", options.goals, "plan for this goal, e.g. Room12, 'Corridor1 ⊓ LightRoom10Off' or 'Lab ⊔ Store' (repeatable)");
   app.add_option("--task", options.tasks, "plan for GOAL from the initial state FROM, written FROM:GOAL (repeatable)");
   app.add_option("--init", options.init, "initial state description (overrides the KB's init)");
   auto* strong = app.add_flag("--strong", options.strong, "fail unless every plan is strong");
@@ -236,6 +251,14 @@ int main(int argc, char** argv) {
   app.add_flag("--check", options.check, "parse and reason only");
   app.add_option("--max-states", options.max_states, "stop with an error when the FOE grows past N states")
       ->check(CLI::PositiveNumber);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"tinoc: compiles a Tino knowledge base into its first-order extension, conditional plans and C++ activities"};
+  Options options;
+  add_options(app, options);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& error) {
@@ -244,7 +267,7 @@ int main(int argc, char** argv) {
   }
   for (const std::string& task : options.tasks) {
     if (task.find(':') == std::string::npos) {
-      std::cerr << fmt::format("tinoc: --task needs FROM:GOAL, not `{}`\n", task);
+      std::cerr << fmt::format("error: --task needs FROM:GOAL, not `{}`\n", task);
       return driver::exit_usage_error;
     }
   }

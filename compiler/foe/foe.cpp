@@ -75,6 +75,7 @@ bool Foe::expand(StateId id) {
 
 bool Foe::build_all(ExpansionOrder order, std::uint64_t seed) {
   if (problem_) return false;
+  if (complete_) return true;
   std::deque<StateId> active{0};
   std::vector<bool> queued(1, true);
   std::mt19937_64 random(seed);
@@ -106,6 +107,7 @@ bool Foe::build_all(ExpansionOrder order, std::uint64_t seed) {
       }
     }
   }
+  complete_ = true;
   return true;
 }
 

@@ -65,6 +65,8 @@ class Foe {
   bool expand(StateId id);
   // Expands every state reachable from init. `seed` drives ExpansionOrder::random.
   bool build_all(ExpansionOrder order = ExpansionOrder::breadth_first, std::uint64_t seed = 0);
+  // Every reachable state is built and expanded (build_all() succeeded).
+  bool complete() const { return complete_; }
 
   // The roles on the first path found from init to `id`.
   std::vector<RoleId> path_to(StateId id) const;
@@ -81,6 +83,7 @@ class Foe {
   std::unordered_map<reasoner::NfId, StateId> by_description_;
   std::size_t edge_count_ = 0;
   std::optional<Problem> problem_;
+  bool complete_ = false;
 };
 
 }  // namespace tino::foe

@@ -156,10 +156,11 @@ struct Init : Node {                        // init C;   the assertion C(init)
   Conjunction description;
 };
 
-// goal [Name:] G [from I];   a goal and, optionally, its own initial state
+// goal [Name:] G [from I];   a goal and, optionally, its own initial state;
+// G may join conjunctions with `⊔` (reached when one is known)
 struct Goal : Node {
   std::optional<Identifier> name;
-  Conjunction goal;
+  std::vector<Conjunction> alternatives;  // its disjunctive normal form
   std::optional<Conjunction> from;
 };
 

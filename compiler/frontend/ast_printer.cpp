@@ -91,7 +91,9 @@ struct Printer {
   }
   std::string operator()(const Init& s) const { return "init " + to_source(s.description) + ";"; }
   std::string operator()(const Goal& s) const {
-    return "goal " + (s.name ? s.name->text + ": " : "") + to_source(s.goal) +
+    std::vector<std::string> alternatives;
+    for (const Conjunction& c : s.alternatives) alternatives.push_back(to_source(c));
+    return "goal " + (s.name ? s.name->text + ": " : "") + fmt::format("{}", fmt::join(alternatives, " or ")) +
            (s.from ? " from " + to_source(*s.from) : "") + ";";
   }
   std::string operator()(const Include& s) const { return fmt::format("include \"{}\";", s.path); }

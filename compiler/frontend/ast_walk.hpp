@@ -68,7 +68,8 @@ class Walker {
   void operator()(Goal& s) {
     v_.node(s);
     if (s.name) (*this)(*s.name);
-    (*this)(s.goal), (*this)(s.from);
+    for (Conjunction& alternative : s.alternatives) (*this)(alternative);
+    (*this)(s.from);
   }
   void operator()(Include& s) { v_.node(s); }
   void operator()(Family& s) {

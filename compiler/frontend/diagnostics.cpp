@@ -58,7 +58,7 @@ std::string DiagnosticEngine::render(const Diagnostic& d) const {
   std::string header = fmt::format("{}: {}", severity_name(d.severity), d.message);
   if (!d.loc) header += '\n';
   std::string out = d.loc ? render_located(header, *d.loc, d.label) : header;
-  std::size_t gutter = d.loc ? snippet_gutter(sources_->file(d.loc->file), *d.loc) : 0;
+  std::size_t gutter = d.loc ? snippet_gutter(sources_->file(d.loc->file), *d.loc) : 1;
   std::string indent(gutter + 1, ' ');
   if (d.loc) {
     // An included file's error says how the file came in, innermost first.
@@ -95,8 +95,18 @@ std::string DiagnosticEngine::render() const {
     if (!la || !lb) return la.has_value() && !lb.has_value();
     return std::pair(la->file, la->begin) < std::pair(lb->file, lb->begin);
   });
+  // The same message at the same place is shown once (a goal's `A ⊓ (B ⊔ C)`
+  // resolves `A` once per alternative).
   std::string out;
-  for (std::size_t i : order) out += render(diagnostics_[i]);
+  const Diagnostic* previous = nullptr;
+  for (std::size_t i : order) {
+    const Diagnostic& d = diagnostics_[i];
+    if (previous != nullptr && previous->severity == d.severity && previous->message == d.message && previous->loc == d.loc) {
+      continue;
+    }
+    out += render(d);
+    previous = &d;
+  }
   return out;
 }
 

@@ -176,30 +176,49 @@ ast::KnowledgeBase parse_kb_text(std::string display_path, std::string text, Sou
   return kb;
 }
 
-std::optional<ast::Conjunction> parse_concept_text(std::string origin, std::string text, SourceManager& sources,
-                                                   DiagnosticEngine& diagnostics) {
+namespace {
+
+// Parses all of `text` with `rule`; `what` names it in "expected ...".
+template <typename Rule, typename Attribute>
+std::optional<Attribute> parse_whole_text(const Rule& rule, std::string_view what, std::string origin, std::string text,
+                                          SourceManager& sources, DiagnosticEngine& diagnostics) {
   FileId file = sources.add(std::move(origin), std::move(text));
-  std::optional<ast::Conjunction> result;
+  const std::size_t errors_before = diagnostics.error_count();
+  std::optional<Attribute> result;
   with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
     char const* first = state.start;
-    ast::Conjunction conjunction;
+    Attribute attribute;
     try {
-      bool parsed = kb::grammar::concept_expression.parse(first, state.end, context, x3::unused, conjunction);
-      if (!parsed) {
-        kb::report_expected(state, first, "a concept expression");
+      if (!rule.parse(first, state.end, context, x3::unused, attribute)) {
+        kb::report_expected(state, first, what);
         return;
       }
       x3::skip_over(first, state.end, context);
       if (first != state.end) {
-        kb::report_expected(state, first, "!unexpected `{next}` after the concept expression");
+        kb::report_expected(state, first, fmt::format("!unexpected `{{next}}` after the {}", what.substr(what.find(' ') + 1)));
         return;
       }
-      result = std::move(conjunction);
+      result = std::move(attribute);
     } catch (const x3::expectation_failure<char const*>& failure) {
       kb::report_expected(state, failure.where(), failure.which());
     }
   });
+  if (diagnostics.error_count() != errors_before) result.reset();  // e.g. a number out of range, reported by the grammar
   return result;
+}
+
+}  // namespace
+
+std::optional<ast::Conjunction> parse_concept_text(std::string origin, std::string text, SourceManager& sources,
+                                                   DiagnosticEngine& diagnostics) {
+  return parse_whole_text<decltype(kb::grammar::concept_expression), ast::Conjunction>(
+      kb::grammar::concept_expression, "a concept expression", std::move(origin), std::move(text), sources, diagnostics);
+}
+
+std::optional<std::vector<ast::Conjunction>> parse_goal_text(std::string origin, std::string text, SourceManager& sources,
+                                                             DiagnosticEngine& diagnostics) {
+  return parse_whole_text<decltype(kb::grammar::goal_expression), std::vector<ast::Conjunction>>(
+      kb::grammar::goal_expression, "a goal", std::move(origin), std::move(text), sources, diagnostics);
 }
 
 }  // namespace tino

@@ -34,4 +34,9 @@ ast::KnowledgeBase parse_kb_text(std::string display_path, std::string text, Sou
 std::optional<ast::Conjunction> parse_concept_text(std::string origin, std::string text, SourceManager& sources,
                                                    DiagnosticEngine& diagnostics);
 
+// A goal, e.g. from `tinoc --goal 'Lab ⊔ (Store ⊓ OpenDoor5)'`: the
+// alternatives of its disjunctive normal form, each a conjunction.
+std::optional<std::vector<ast::Conjunction>> parse_goal_text(std::string origin, std::string text, SourceManager& sources,
+                                                             DiagnosticEngine& diagnostics);
+
 }  // namespace tino

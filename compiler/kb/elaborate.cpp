@@ -180,7 +180,7 @@ class Elaborator {
   ConceptId add_concept(const std::string& name, ConceptKind kind, SourceLoc loc) {
     ConceptId id = static_cast<ConceptId>(model_.concepts.size());
     model_.concept_by_name.emplace(name, id);
-    model_.concepts.push_back({name, kind, loc, std::nullopt);
+    model_.concepts.push_back({name, kind, loc, std::nullopt, std::nullopt});
     return id;
   }
 
@@ -339,8 +339,10 @@ class Elaborator {
   void define_statement(const ast::Goal& s) {
     Goal goal;
     goal.name = s.name ? s.name->text : std::string();
-    goal.goal = resolver_.resolve(s.goal, ExpressionResolver::Side::plain);
-    goal.text = to_string(model_, goal.goal);
+    for (const ast::Conjunction& alternative : s.alternatives) {
+      goal.alternatives.push_back(resolver_.resolve(alternative, ExpressionResolver::Side::plain));
+    }
+    goal.text = to_string(model_, goal.alternatives);
     if (s.from) {
       goal.from = resolver_.resolve(*s.from, ExpressionResolver::Side::plain);
       goal.from_text = to_string(model_, *goal.from);

@@ -34,4 +34,14 @@ std::string to_string(const Model& model, const Expr& expr) {
   return fmt::format("{}", fmt::join(parts, " ⊓ "));
 }
 
+std::string to_string(const Model& model, const std::vector<Expr>& alternatives) {
+  std::vector<std::string> parts;
+  for (const Expr& alternative : alternatives) {
+    std::string text = to_string(model, alternative);
+    bool conjunction = text.find(" ⊓ ") != std::string::npos;
+    parts.push_back(alternatives.size() > 1 && conjunction ? "(" + text + ")" : text);
+  }
+  return fmt::format("{}", fmt::join(parts, " ⊔ "));
+}
+
 }  // namespace tino::kb

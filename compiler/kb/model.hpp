@@ -114,7 +114,7 @@ struct Persistence {
 
 struct Goal {
   std::string name;                 // as written after `goal Name:`, or empty
-  Expr goal;
+  std::vector<Expr> alternatives;   // reached when one is known; one for a plain goal
   std::optional<Expr> from;         // its own initial state, if any
   std::string text;                 // the goal as written, for messages
   std::string from_text;
@@ -152,5 +152,7 @@ struct Model {
 
 // Prints an expression in the KB language's Unicode spelling ("Corridor1 ⊓ ∀R.C").
 std::string to_string(const Model& model, const Expr& expr);
+// A goal's alternatives joined by `⊔`, a conjunction among several in parentheses.
+std::string to_string(const Model& model, const std::vector<Expr>& alternatives);
 
 }  // namespace tino::kb

@@ -2,3 +2,4 @@
 # (plan.hpp: plain structs, header-only).
 add_library(tino_plan INTERFACE)
 target_include_directories(tino_plan INTERFACE ${PROJECT_SOURCE_DIR}/compiler)
+target_link_libraries(tino_plan INTERFACE fmt::fmt)

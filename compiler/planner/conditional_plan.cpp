@@ -54,6 +54,47 @@ std::string describe_world(const plan::World& world) {
   return parts.empty() ? std::string("every world") : fmt::format("{}", fmt::join(parts, ", "));
 }
 
+namespace {
+
+void collect_failures(const plan::Step& step, plan::World& sensed, std::vector<plan::World>& out) {
+  switch (step.kind) {
+    case plan::Step::Kind::success: return;
+    case plan::Step::Kind::fail: out.push_back(sensed); return;
+    case plan::Step::Kind::action: collect_failures(step.next.front(), sensed, out); return;
+    case plan::Step::Kind::sense:
+      for (bool value : {true, false}) {
+        auto [it, added] = sensed.emplace(step.proposition, value);
+        // Sensing a decided proposition again takes the branch it decided.
+        if (added || it->second == value) collect_failures(step.next[value ? 0 : 1], sensed, out);
+        if (added) sensed.erase(it);
+      }
+      return;
+  }
+}
+
+bool agrees(const plan::World& condition, const plan::World& world) {
+  return std::all_of(condition.begin(), condition.end(), [&](const auto& entry) {
+    auto it = world.find(entry.first);
+    return it != world.end() && it->second == entry.second;
+  });
+}
+
+}  // namespace
+
+std::vector<plan::World> failure_conditions(const plan::ConditionalPlan& plan) {
+  plan::World sensed;
+  std::vector<plan::World> leaves;
+  collect_failures(plan.root, sensed, leaves);
+  std::vector<plan::World> out;
+  for (plan::World& condition : leaves) {
+    bool reached = std::any_of(plan.worlds.begin(), plan.worlds.end(), [&](const plan::WorldOutcome& row) {
+      return !row.success && agrees(condition, row.world);
+    });
+    if (reached && std::find(out.begin(), out.end(), condition) == out.end()) out.push_back(std::move(condition));
+  }
+  return out;
+}
+
 std::optional<std::string> validate(plan::ConditionalPlan& plan, const PlanRequest& request, reasoner::Reasoner& reasoner,
                                     const WorldModel& worlds) {
   const kb::Model& model = reasoner.model();

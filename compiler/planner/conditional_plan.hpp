@@ -36,4 +36,10 @@ std::optional<std::string> validate(plan::ConditionalPlan& plan, const PlanReque
 // "OpenDoor4 = false, OpenDoor8 = false"
 std::string describe_world(const plan::World& world);
 
+// The minimal conditions under which a validated plan fails: for each FAIL
+// leaf that some failing world reaches, the outcomes the plan sensed on the
+// way there, and nothing about propositions it never looked at (the worlds of
+// plan.worlds that differ only in those are one condition).
+std::vector<plan::World> failure_conditions(const plan::ConditionalPlan& plan);
+
 }  // namespace tino::planner

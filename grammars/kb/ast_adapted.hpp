@@ -18,5 +18,5 @@ BOOST_FUSION_ADAPT_STRUCT(tino::ast::SensingAction, name, proposition, negation,
 BOOST_FUSION_ADAPT_STRUCT(tino::ast::Rule, lhs, rhs)
 BOOST_FUSION_ADAPT_STRUCT(tino::ast::SenseRule, action, condition)
 BOOST_FUSION_ADAPT_STRUCT(tino::ast::Disjunction, condition, alternatives)
-BOOST_FUSION_ADAPT_STRUCT(tino::ast::Goal, name, goal, from)
+BOOST_FUSION_ADAPT_STRUCT(tino::ast::Goal, name, alternatives, from)
 BOOST_FUSION_ADAPT_STRUCT(tino::ast::Family, variables, rows, body)

@@ -68,6 +68,59 @@ auto const all_def = locate[all_op > role_after > dot_after_role > filler];
 auto const filler_def = locate[term[wrap_filler]];
 auto const parenthesized_def = lit('(') > concept_expression > named("`)` closing the parenthesis", lit(')'));
 
-BOOST_SPIRIT_DEFINE(concept_expression, terms, term, top, fills, kappa, notknown, all, filler, parenthesized)
+// ---- goals ------------------------------------------------------------------------
+//
+// `Lab ⊔ (Store ⊓ OpenDoor5)`: `⊔` binds weaker than `⊓`, parentheses group
+// either. A goal is reached when one alternative is known, and knowing a
+// conjunction is knowing each part, so `A ⊓ (B ⊔ C)` is `(A ⊓ B) ⊔ (A ⊓ C)`:
+// the rules build that disjunctive normal form as they parse.
+
+struct goal_conjunction_id;
+struct goal_factor_id;
+struct goal_term_id;
+x3::rule<goal_conjunction_id, std::vector<ast::Conjunction>> const goal_conjunction = "a goal after `{prev}`";
+x3::rule<goal_factor_id, std::vector<ast::Conjunction>> const goal_factor = "a concept expression after `{prev}`";
+x3::rule<goal_term_id, ast::Conjunction> const goal_term = "a concept expression after `{prev}`";
+
+// More alternatives than this once `⊓` is distributed is a syntax error, not
+// an exponential blow-up.
+constexpr std::size_t max_goal_alternatives = 256;
+
+auto const append_alternatives = [](auto& context) {
+  for (ast::Conjunction& c : _attr(context)) _val(context).push_back(std::move(c));
+  if (_val(context).size() > max_goal_alternatives) {
+    boost::throw_exception(x3::expectation_failure<char const*>(
+        x3::_where(context).begin(), "!this goal has more than 256 alternatives"));
+  }
+};
+auto const conjoin_alternatives = [](auto& context) {
+  std::vector<ast::Conjunction> product;
+  for (const ast::Conjunction& left : _val(context)) {
+    for (const ast::Conjunction& right : _attr(context)) {
+      ast::Conjunction both = left;
+      both.terms.insert(both.terms.end(), right.terms.begin(), right.terms.end());
+      both.loc.begin = std::min(left.loc.begin, right.loc.begin);
+      both.loc.end = std::max(left.loc.end, right.loc.end);
+      product.push_back(std::move(both));
+      if (product.size() > max_goal_alternatives) {
+        boost::throw_exception(x3::expectation_failure<char const*>(
+            x3::_where(context).begin(), "!this goal has more than 256 alternatives once `⊓` is distributed over `⊔`"));
+      }
+    }
+  }
+  _val(context) = std::move(product);
+};
+auto const one_alternative = [](auto& context) { _val(context).assign(1, std::move(_attr(context))); };
+auto const push_term = [](auto& context) { _val(context).terms.push_back(std::move(_attr(context))); };
+
+auto const goal_expression_def = goal_conjunction[append_alternatives] >> *(or_op > goal_conjunction[append_alternatives]);
+auto const goal_conjunction_def = goal_factor[append_alternatives] >> *(and_op > goal_factor[conjoin_alternatives]);
+// A parenthesis is a goal of its own; anything else is one term.
+auto const goal_factor_def = nesting_guard[(lit('(') > goal_expression > named("`)` closing the parenthesis", lit(')'))) |
+                                           goal_term[one_alternative]];
+auto const goal_term_def = locate[term[push_term]];
+
+BOOST_SPIRIT_DEFINE(concept_expression, terms, term, top, fills, kappa, notknown, all, filler, parenthesized,
+                    goal_expression, goal_conjunction, goal_factor, goal_term)
 
 }  // namespace tino::kb::grammar

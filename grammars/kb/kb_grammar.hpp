@@ -1,6 +1,7 @@
 #pragma once
-// The KB grammar's public rules: a concept expression (a conjunction) and a
-// whole knowledge base (a list of statements, with recovery after syntax
+// The KB grammar's public rules: a concept expression (a conjunction), a
+// goal (conjunctions joined by `⊔`, as the alternatives of its disjunctive
+// normal form), and a whole knowledge base (a list of statements, with recovery after syntax
 // errors). Both are instantiated once, in concept_grammar.cpp and
 // statement_grammar.cpp, for kb::iterator_type and kb::context_type.
 
@@ -15,16 +16,19 @@ namespace tino::kb {
 namespace grammar {
 
 struct concept_expression_id;
+struct goal_expression_id;
 struct knowledge_base_id;
 
 using concept_expression_type = x3::rule<concept_expression_id, ast::Conjunction>;
+using goal_expression_type = x3::rule<goal_expression_id, std::vector<ast::Conjunction>>;
 using knowledge_base_type = x3::rule<knowledge_base_id, std::vector<ast::Statement>>;
 
 // The name is what a user reads in "expected a concept expression after `↦`".
 concept_expression_type const concept_expression = "a concept expression after `{prev}`";
+goal_expression_type const goal_expression = "a goal after `{prev}`";
 knowledge_base_type const knowledge_base = "a statement";
 
-BOOST_SPIRIT_DECLARE(concept_expression_type, knowledge_base_type)
+BOOST_SPIRIT_DECLARE(concept_expression_type, goal_expression_type, knowledge_base_type)
 
 }  // namespace grammar
 }  // namespace tino::kb

@@ -158,7 +158,7 @@ struct goal_name_id;
 x3::rule<goal_name_id, ast::Identifier> const goal_name = "a goal name";
 auto const goal_name_def = identifier >> ':';
 auto const goal_decl_def =
-    locate[kw("goal") > -goal_name > conjunction > -(kw("from") > conjunction) > semicolon];
+    locate[kw("goal") > -goal_name > goal_expression > -(kw("from") > conjunction) > semicolon];
 auto const file_name = named<std::string>(
     "a file name in double quotes after `include`",
     lexeme['"' > *~x3::char_("\"\n") > named("`\"` closing the file name", lit('"'))]);

@@ -7,6 +7,7 @@
 
 #include <boost/spirit/home/x3.hpp>
 #include <charconv>
+#include <fmt/format.h>
 #include <type_traits>
 
 #include "kb/ast_adapted.hpp"
@@ -162,17 +163,30 @@ x3::rule<value_id, ast::Identifier> const value = "a value";
 auto const value_def = locate[!reserved_word >> raw[lexeme[+(ident_char | variable_reference) >>
                                                            -('.' >> +digit)]][set_identifier]];
 
-// A cost or a prior: a decimal number.
+// A cost or a prior: a decimal number, with an optional exponent (`1e-3`).
+// A number too large (or too small) for a double is reported here, at the
+// number, rather than as "expected a number".
 auto const set_number = [](auto& context) {
   auto const& range = _attr(context);
   double number = 0;
   auto result = std::from_chars(range.begin(), range.end(), number);
-  x3::_pass(context) = result.ec == std::errc{};
+  if (result.ec == std::errc::result_out_of_range) {
+    ParseState& state = x3::get<parse_state_tag>(context);
+    std::string_view text(range.begin(), static_cast<std::size_t>(range.end() - range.begin()));
+    std::string shown = text.size() > 24 ? fmt::format("{}…", text.substr(0, 20)) : std::string(text);
+    state.diagnostics.error(fmt::format("the number `{}` is out of range ({} digits): costs and priors are "
+                                        "ordinary decimals such as 2.5 or 1e-3", shown, text.size()),
+                            state.loc(range.begin(), range.end()));
+    number = 0;
+  } else {
+    x3::_pass(context) = result.ec == std::errc{};
+  }
   _val(context) = number;
 };
 struct number_id;
 x3::rule<number_id, double> const number = "a number";
-auto const number_def = raw[lexeme[+digit >> -('.' >> +digit)]][set_number];
+auto const exponent = (lit('e') | lit('E')) >> -(lit('+') | lit('-')) >> +digit;
+auto const number_def = raw[lexeme[+digit >> -('.' >> +digit) >> -exponent]][set_number];
 
 // A role or action reference, with an optional sensing outcome right after
 // the name: `SenseOpenDoor4+`, `SenseOpenDoor4⁻`. A `-` followed by `>` is

@@ -145,7 +145,7 @@ TEST_CASE("every thesis KB reasons without a clash and its FOE renders with Grap
     REQUIRE_MESSAGE(c.ok, kb << "\n" << c.diagnostics);
     CHECK_MESSAGE(!contains(c.diagnostics, "warning"), kb << "\n" << c.diagnostics);
     REQUIRE_MESSAGE(c->make_foe(std::nullopt, true, 200000), kb);
-    tino::foe::OutputOptions options{kb, c->reasoner().normalize(c->model().goals.front().goal), "goal"};
+    tino::foe::OutputOptions options{kb, c->reasoner().normalize(c->model().goals.front().alternatives.front()), "goal"};
     auto dir = std::filesystem::temp_directory_path() / "tino-foe-test";
     std::filesystem::create_directories(dir);
     std::string path = (dir / (std::filesystem::path(kb).stem().string() + ".dot")).string();
@@ -173,7 +173,7 @@ TEST_CASE("DOT labels states with their most specific concepts and marks init an
   auto c = compile_file("kb/two-doors.kb");
   REQUIRE(c.ok);
   REQUIRE(c->make_foe(std::nullopt, true, 1000));
-  tino::foe::OutputOptions options{"kb/two-doors.kb", c->reasoner().normalize(c->model().goals.front().goal), "Room12"};
+  tino::foe::OutputOptions options{"kb/two-doors.kb", c->reasoner().normalize(c->model().goals.front().alternatives.front()), "Room12"};
   std::string dot = tino::foe::to_dot(c->foe(), options);
   CHECK(contains(dot, "init [label=\"init\\nCorridor1\", peripheries=2];"));
   // CloseToDoor4 is shown, Corridor1 (its parent) is not.

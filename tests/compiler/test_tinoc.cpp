@@ -36,21 +36,30 @@ fs::path fresh_directory(const std::string& name) {
 
 }  // namespace
 
-TEST_CASE("exit codes: 0 on success, 1 on a diagnosed input error, 2 on a usage error") {
+TEST_CASE("exit codes by meaning: input, usage, no plan, resource limit, output, internal") {
   fs::path dir = fresh_directory("codes");
   CHECK(tinoc("kb/office.kb --goal Room12 -o " + dir.string()).code == 0);
   CHECK(tinoc("kb/office.kb --check").code == 0);
   CHECK(tinoc("--version").code == 0);
   CHECK(tinoc("--help").code == 0);
+  // 1: the KB, a goal or an initial state is wrong or cannot be read.
+  CHECK(tinoc("kb/no-such.kb").code == 1);
+  CHECK(tinoc("kb/office.kb --goal Coridor1 -o " + dir.string()).code == 1);
+  CHECK(tinoc("kb/office.kb --init 'Corridor1 ⊓' --check").code == 1);
+  // 2: the command line.
   CHECK(tinoc("").code == 2);                                // no KB
   CHECK(tinoc("kb/office.kb --max-states 0").code == 2);     // not a positive number
   CHECK(tinoc("kb/office.kb --no-such-option").code == 2);
   CHECK(tinoc("kb/office.kb --task Room12").code == 2);      // FROM:GOAL
   CHECK(tinoc("kb/office.kb --strong --weak").code == 2);
-  CHECK(tinoc("kb/no-such.kb").code == 1);
-  CHECK(tinoc("kb/two-doors.kb --strong -o " + dir.string()).code == 1);
-  CHECK(tinoc("kb/office.kb --goal Coridor1 -o " + dir.string()).code == 1);
-  CHECK(tinoc("kb/office.kb --max-states 5 --dot " + (dir / "foe.dot").string()).code == 1);
+  // 3: no plan, or no strong plan under --strong.
+  CHECK(tinoc("kb/two-doors.kb --strong -o " + dir.string()).code == 3);
+  CHECK(tinoc("tests/diagnostics/no-plan/input.kb --goal Room13 -o " + dir.string()).code == 3);
+  // 4: a resource limit.
+  CHECK(tinoc("kb/office.kb --max-states 5 --dot " + (dir / "foe.dot").string()).code == 4);
+  CHECK(tinoc("kb/office.kb --goal Room12 --max-states 5 -o " + dir.string()).code == 4);
+  // 5: an output that cannot be written.
+  CHECK(tinoc("kb/office.kb --goal Room12 -o /dev/null/out").code == 5);
 }
 
 TEST_CASE("a goal given on the command line is checked like the KB, caret and all") {

@@ -41,7 +41,7 @@ Emitted emit(Compiled& c, const std::string& name = "test") {
   REQUIRE((goal.from || model.init));
   Emitted e;
   e.init = reasoner.store().get(reasoner.normalize(goal.from ? *goal.from : *model.init));
-  e.goals.push_back(reasoner.normalize(goal.goal));
+  e.goals.push_back(reasoner.normalize(goal.alternatives.front()));
   e.pddl = tino::fond::emit_fond_pddl(reasoner, e.init, e.goals, name, {"test.kb", "", "", 20'000});
   return e;
 }

@@ -23,7 +23,7 @@ tino::fond::FondPddl emit_text(const std::string& text, std::size_t clash_check_
   const auto& model = c->model();
   auto init = reasoner.store().get(reasoner.normalize(*model.init));
   std::vector<tino::reasoner::NfId> goals;
-  for (const auto& goal : model.goals) goals.push_back(reasoner.normalize(goal.goal));
+  for (const auto& goal : model.goals) goals.push_back(reasoner.normalize(goal.alternatives.front()));
   return tino::fond::emit_fond_pddl(reasoner, init, goals, "test", {"test.kb", "", "", clash_check_states});
 }
 
@@ -33,7 +33,7 @@ tino::fond::FondPddl emit_text(const std::string& text, const std::string& goal_
   auto& reasoner = c->reasoner();
   const auto& model = c->model();
   auto init = reasoner.store().get(reasoner.normalize(*model.init));
-  return tino::fond::emit_fond_pddl(reasoner, init, {reasoner.normalize(model.goals[0].goal)}, "test",
+  return tino::fond::emit_fond_pddl(reasoner, init, {reasoner.normalize(model.goals[0].alternatives.front())}, "test",
                                     {"test.kb", goal_text, init_text});
 }
 
@@ -104,7 +104,7 @@ goal B;
   auto& reasoner = c->reasoner();
   auto init = reasoner.store().get(reasoner.normalize(*c->model().init));
   CHECK_THROWS_WITH_AS(
-      tino::fond::emit_fond_pddl(reasoner, init, {reasoner.normalize(c->model().goals[0].goal)}, "test"),
+      tino::fond::emit_fond_pddl(reasoner, init, {reasoner.normalize(c->model().goals[0].alternatives.front())}, "test"),
       doctest::Contains("a filler with ∀ or FILLS"), tino::fond::FondError);
 }
 
@@ -135,7 +135,7 @@ TEST_CASE("fond-pddl: the output grows linearly with the building") {
       auto init = reasoner.store().get(reasoner.normalize(*c->model().init));
       auto start = std::chrono::steady_clock::now();
       tino::fond::FondPddl out = tino::fond::emit_fond_pddl(
-          reasoner, init, {reasoner.normalize(c->model().goals[0].goal)}, "building", {"building.kb", "", "", 2'000});
+          reasoner, init, {reasoner.normalize(c->model().goals[0].alternatives.front())}, "building", {"building.kb", "", "", 2'000});
       double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       sizes[index++] = out.domain.size() + out.problem.size();
       MESSAGE("N=", n, " mode ", static_cast<int>(mode), ": ", out.fluents, " fluents, ", out.actions, " actions, ",

@@ -206,7 +206,8 @@ TEST_CASE("init and goals with optional name and own initial state") {
   CHECK(statement_as<ast::Init>(*p, 0).description.terms.size() == 2);
   const auto& g1 = statement_as<ast::Goal>(*p, 1);
   CHECK_FALSE(g1.name.has_value());
-  CHECK(name_of(g1.goal.terms[0]) == "Room12");
+  REQUIRE(g1.alternatives.size() == 1);
+  CHECK(name_of(g1.alternatives[0].terms[0]) == "Room12");
   CHECK_FALSE(g1.from.has_value());
   const auto& g2 = statement_as<ast::Goal>(*p, 2);
   CHECK_FALSE(g2.name.has_value());
@@ -215,8 +216,50 @@ TEST_CASE("init and goals with optional name and own initial state") {
   const auto& g3 = statement_as<ast::Goal>(*p, 3);
   REQUIRE(g3.name.has_value());
   CHECK(g3.name->text == "Patrol1");
-  CHECK(name_of(g3.goal.terms[0]) == "Room11");
+  CHECK(name_of(g3.alternatives[0].terms[0]) == "Room11");
   CHECK(g3.from->terms.size() == 2);
+}
+
+TEST_CASE("a goal joins conjunctions with `⊔`, `or` or `|`, parsed to its disjunctive normal form") {
+  auto p = parse_ok("goal Lab ⊔ (Store ⊓ OpenDoor5);\ngoal A or B | C from D;\ngoal A ⊓ (B ⊔ C);\ngoal (A ⊔ (B ⊔ C));");
+  auto names = [](const ast::Goal& g) {
+    std::vector<std::string> out;
+    for (const ast::Conjunction& c : g.alternatives) {
+      std::string alternative;
+      for (const ast::Term& t : c.terms) {
+        if (!alternative.empty()) alternative += '+';
+        alternative += name_of(t);
+      }
+      out.push_back(alternative);
+    }
+    return out;
+  };
+  CHECK(names(statement_as<ast::Goal>(*p, 0)) == std::vector<std::string>{"Lab", "Store+OpenDoor5"});
+  CHECK(names(statement_as<ast::Goal>(*p, 1)) == std::vector<std::string>{"A", "B", "C"});
+  CHECK(names(statement_as<ast::Goal>(*p, 2)) == std::vector<std::string>{"A+B", "A+C"});
+  CHECK(names(statement_as<ast::Goal>(*p, 3)) == std::vector<std::string>{"A", "B", "C"});
+  // Each alternative is located at its own text.
+  const auto& first = statement_as<ast::Goal>(*p, 0);
+  CHECK(p->text_of(first.alternatives[1].loc) == "Store ⊓ OpenDoor5");
+  CHECK(p->source().find("goal Lab or Store and OpenDoor5;") != std::string::npos);
+}
+
+TEST_CASE("a goal whose distributed form would be huge is refused, not expanded") {
+  std::string goal = "goal ";
+  for (int i = 0; i < 12; ++i) goal += fmt::format("{}(A{} ⊔ B{})", i ? " ⊓ " : "", i, i);
+  auto p = parse(goal + ";");
+  REQUIRE(p->messages().size() == 1);
+  CHECK(p->messages()[0].find("more than 256 alternatives") != std::string::npos);
+}
+
+TEST_CASE("numbers: exponents are allowed, a number out of range is said to be") {
+  auto p = parse_ok("sensing S senses P / N cost 2.5e1 prior 1e-3;");
+  CHECK(statement_as<ast::SensingAction>(*p, 0).prior == doctest::Approx(0.001));
+  CHECK(statement_as<ast::SensingAction>(*p, 0).cost == doctest::Approx(25));
+  auto big = parse("moving M cost " + std::string(401, '9') + ";");
+  REQUIRE(big->messages().size() == 1);
+  CHECK(big->messages()[0] == "1:15: the number `99999999999999999999…` is out of range (401 digits): costs and priors "
+                              "are ordinary decimals such as 2.5 or 1e-3");
 }
 
 TEST_CASE("comments are skipped anywhere between tokens") {

@@ -1,0 +1,83 @@
+// Golden diagnostic tests, one folder per case, the way compilers keep them:
+//
+//   tests/diagnostics/<case>/input.kb         the KB
+//   tests/diagnostics/<case>/args             tinoc's arguments after input.kb
+//                                             ($OUT: a fresh output directory)
+//   tests/diagnostics/<case>/expected.stderr  what tinoc prints on standard error
+//   tests/diagnostics/<case>/expected.code    its exit code
+//
+// tinoc runs in the case's folder, so locations read `input.kb:3:7`. With
+// TINO_BLESS=1 the expected files are rewritten from what tinoc prints
+// instead (scripts/bless-diagnostics.sh), for a human to review in the diff.
+
+#include <doctest/doctest.h>
+#include <fmt/format.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "support/run_command.hpp"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary);
+  out << text;
+  REQUIRE_MESSAGE(out, "cannot write " << path);
+}
+
+std::string trimmed(std::string text) {
+  while (!text.empty() && (text.back() == '\n' || text.back() == ' ')) text.pop_back();
+  return text;
+}
+
+void replace_all(std::string& text, std::string_view from, std::string_view to) {
+  for (std::size_t at = text.find(from); at != std::string::npos; at = text.find(from, at + to.size())) {
+    text.replace(at, from.size(), to);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("every golden diagnostic case prints what its expected.stderr says, with its exit code") {
+  const fs::path root = fs::path(TINO_SOURCE_DIR) / "tests" / "diagnostics";
+  const bool bless = std::getenv("TINO_BLESS") != nullptr;
+  int cases = 0;
+  for (const auto& entry : fs::directory_iterator(root)) {
+    if (!entry.is_directory() || !fs::exists(entry.path() / "input.kb")) continue;
+    const fs::path dir = entry.path();
+    const std::string name = dir.filename().string();
+    CAPTURE(name);
+    fs::path out = fs::temp_directory_path() / ("tino-golden-" + name);
+    fs::remove_all(out);
+    std::string args = fs::exists(dir / "args") ? trimmed(read(dir / "args")) : "--check";
+    replace_all(args, "$OUT", out.string());
+    // Standard error only: the subshell's stdout goes nowhere.
+    tino::test::CommandResult run = tino::test::run_command(
+        fmt::format("(cd '{}' && '{}' input.kb {} 2>&1 >/dev/null)", dir.string(), TINOC_PATH, args));
+    fs::remove_all(out);
+    if (bless) {
+      write(dir / "expected.stderr", run.output);
+      write(dir / "expected.code", fmt::format("{}\n", run.code));
+    } else {
+      REQUIRE_MESSAGE(fs::exists(dir / "expected.stderr"), name << ": no expected.stderr; run scripts/bless-diagnostics.sh");
+      CHECK_MESSAGE(run.output == read(dir / "expected.stderr"),
+                    name << ": standard error differs from expected.stderr:\n" << run.output);
+      CHECK_MESSAGE(fmt::format("{}\n", run.code) == read(dir / "expected.code"), name << ": exit code " << run.code);
+    }
+    ++cases;
+  }
+  CHECK(cases >= 10);
+}
