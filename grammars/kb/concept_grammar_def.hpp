@@ -111,13 +111,17 @@ auto const conjoin_alternatives = [](auto& context) {
   _val(context) = std::move(product);
 };
 auto const one_alternative = [](auto& context) { _val(context).assign(1, std::move(_attr(context))); };
+// A rule with semantic actions does not propagate attributes by itself: every
+// branch of goal_factor sets its value explicitly.
+auto const same_alternatives = [](auto& context) { _val(context) = std::move(_attr(context)); };
 auto const push_term = [](auto& context) { _val(context).terms.push_back(std::move(_attr(context))); };
 
 auto const goal_expression_def = goal_conjunction[append_alternatives] >> *(or_op > goal_conjunction[append_alternatives]);
 auto const goal_conjunction_def = goal_factor[append_alternatives] >> *(and_op > goal_factor[conjoin_alternatives]);
 // A parenthesis is a goal of its own; anything else is one term.
-auto const goal_factor_def = nesting_guard[(lit('(') > goal_expression > named("`)` closing the parenthesis", lit(')'))) |
-                                           goal_term[one_alternative]];
+auto const goal_factor_def =
+    nesting_guard[(lit('(') > goal_expression[same_alternatives] > named("`)` closing the parenthesis", lit(')'))) |
+                  goal_term[one_alternative]];
 auto const goal_term_def = locate[term[push_term]];
 
 BOOST_SPIRIT_DEFINE(concept_expression, terms, term, top, fills, kappa, notknown, all, filler, parenthesized,

@@ -65,15 +65,15 @@ TEST_CASE("duplicate definitions point at both places") {
   auto c = compile("concept Room;\nRoom12 ≤ Room;\nRoom12 ≤ Room;\n");
   CHECK_FALSE(c.ok);
   CHECK(contains(c.diagnostics, "error: duplicate definition of concept `Room12`\n  --> test.kb:3:1\n"));
-  CHECK(contains(c.diagnostics, "= first defined here (at test.kb:2:1)"));
+  CHECK(contains(c.diagnostics, "note: first defined here\n  --> test.kb:2:1\n  |\n2 | Room12 ≤ Room;\n  | ^^^^^^\n"));
 }
 
 TEST_CASE("a cycle in the TBox names every concept on it") {
   auto c = compile("A ≤ B;\nB ≤ C;\nC ≤ A;\n");
   CHECK_FALSE(c.ok);
   CHECK(contains(c.diagnostics, "error: cycle in the TBox: `A` uses `B` uses `C` uses `A`"));
-  CHECK(contains(c.diagnostics, "`B` is defined here (at test.kb:2:1)"));
-  CHECK(contains(c.diagnostics, "`C` is defined here (at test.kb:3:1)"));
+  CHECK(contains(c.diagnostics, "note: `B` is defined here\n  --> test.kb:2:1\n"));
+  CHECK(contains(c.diagnostics, "note: `C` is defined here\n  --> test.kb:3:1\n"));
 }
 
 TEST_CASE("hooks are allowed only where the thesis puts them") {

@@ -134,7 +134,7 @@ TEST_CASE("--strong makes a weak best plan an error that names the failing world
   CHECK(p.plans.empty());
   std::string text = p.compiled->diagnostics().render();
   CHECK(tino::test::contains(text, "error: no strong plan for `Room12`: the best plan succeeds with probability 0.75"));
-  CHECK(tino::test::contains(text, "= fails when OpenDoor4 = false, OpenDoor8 = false"));
+  CHECK(tino::test::contains(text, "= note: it fails when OpenDoor4 = false, OpenDoor8 = false"));
 }
 
 TEST_CASE("no plan at all says which part of the goal is never known") {

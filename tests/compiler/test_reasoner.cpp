@@ -127,7 +127,7 @@ init A;
   CHECK_FALSE(d->make_foe(std::nullopt, true, 100));
   std::string text = d->diagnostics().render();
   CHECK(contains(text, "error: the KB is inconsistent: a reachable state knows both `B` and `C`, which are disjoint"));
-  CHECK(contains(text, "= path from init: Go, Break"));
+  CHECK(contains(text, "= note: a shortest path from init (2 actions): Go, Break"));
 }
 
 TEST_CASE("sensing keeps what was known (Γ_FR), moving keeps only what persists") {

@@ -207,8 +207,7 @@ TEST_CASE("\"fails when\" lists the minimal conditions, not every world") {
 }
 
 TEST_CASE("a KB can be read from a pipe or a FIFO, like -") {
-  auto piped = tinoc("<(cat kb/two-doors.kb) --check");
-  // popen runs /bin/sh, which may not know <(...): use bash for it.
+  // popen runs /bin/sh, which may not know <(...): bash does.
   auto bash = tino::test::run_command(fmt::format("bash -c \"'{}' <(cat kb/two-doors.kb) --check\"", TINOC_PATH));
   CHECK_MESSAGE(bash.code == 0, bash.output);
   fs::path dir = fresh_directory("fifo");
@@ -216,7 +215,6 @@ TEST_CASE("a KB can be read from a pipe or a FIFO, like -") {
   REQUIRE(::mkfifo(fifo.c_str(), 0600) == 0);
   auto fed = tino::test::run_command(fmt::format("cat kb/two-doors.kb > '{}' & '{}' '{}' --check", fifo.string(), TINOC_PATH, fifo.string()));
   CHECK_MESSAGE(fed.code == 0, fed.output);
-  (void)piped;
 }
 
 TEST_CASE("an inconsistent init is found by --check, at its location, with a caret") {

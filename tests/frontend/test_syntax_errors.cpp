@@ -20,7 +20,7 @@ TEST_CASE("a missing concept expression names the operator it should follow, as 
   CHECK(errors_of("Foo ↦ ;") == std::vector<std::string>{"1:7: expected a concept expression after `↦`"});
   CHECK(errors_of("Foo -> B ⊓ ;") == std::vector<std::string>{"1:12: expected a concept expression after `⊓`"});
   CHECK(errors_of("init ;") == std::vector<std::string>{"1:6: expected a concept expression after `init`"});
-  CHECK(errors_of("goal G: ;") == std::vector<std::string>{"1:9: expected a concept expression after `:`"});
+  CHECK(errors_of("goal G: ;") == std::vector<std::string>{"1:9: expected a goal after `:`"});
 }
 
 TEST_CASE("errors inside concept expressions") {
