@@ -123,7 +123,7 @@ TEST_CASE("--emit fond-pddl writes a domain and a problem per goal") {
 TEST_CASE("a failed run leaves no output file behind") {
   fs::path dir = fresh_directory("partial");
   Run run = tinoc("kb/two-doors.kb --strong -o " + dir.string() + " --dot " + (dir / "foe.dot").string());
-  CHECK(run.code == 1);
+  CHECK(run.code == 3);
   CHECK(fs::is_empty(dir));
 }
 

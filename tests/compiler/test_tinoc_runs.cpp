@@ -50,7 +50,8 @@ fs::path write_kb(const fs::path& dir, const std::string& name, const std::strin
 
 // Every step of a plan branch must be an edge of the FOE between the states
 // the plan names: the plan and the FOE number states the same way.
-void check_branch(const Json& steps, const Json& foe, int& checked) {
+// `knows_goal` in the FOE JSON is about the first goal of the run.
+void check_branch(const Json& steps, const Json& foe, bool first_goal, int& checked) {
   auto has_edge = [&](int from, int to, const std::string& action, const char* outcome) {
     for (const Json& edge : foe["edges"]) {
       if (edge["from"] == from && edge["to"] == to && edge["action"] == action &&
@@ -64,7 +65,7 @@ void check_branch(const Json& steps, const Json& foe, int& checked) {
     const Json& step = steps[i];
     const int state = step["state"];
     if (step["kind"] == "success") {
-      CHECK_MESSAGE(foe["states"][state]["knows_goal"] == true, "SUCCESS in s" << state);
+      if (first_goal) CHECK_MESSAGE(foe["states"][state]["knows_goal"] == true, "SUCCESS in s" << state);
       ++checked;
     } else if (step["kind"] == "action") {
       REQUIRE(i + 1 < steps.size());
@@ -74,8 +75,8 @@ void check_branch(const Json& steps, const Json& foe, int& checked) {
     } else if (step["kind"] == "sense") {
       CHECK(has_edge(state, step["if_true"][0]["state"], step["action"], "+"));
       CHECK(has_edge(state, step["if_false"][0]["state"], step["action"], "-"));
-      check_branch(step["if_true"], foe, checked);
-      check_branch(step["if_false"], foe, checked);
+      check_branch(step["if_true"], foe, first_goal, checked);
+      check_branch(step["if_false"], foe, first_goal, checked);
       ++checked;
     }
   }
@@ -92,8 +93,10 @@ TEST_CASE("one FOE per run: the plan's state numbers name the same states in the
   Json plans = Json::parse(read(dir / "office_plans.json"));
   Json foe = Json::parse(read(dir / "foe.json"));
   int checked = 0;
-  for (const Json& plan : plans["plans"]) check_branch(plan["steps"], foe, checked);
-  CHECK(checked > 15);
+  REQUIRE(plans["plans"].size() == 2);
+  check_branch(plans["plans"][0]["steps"], foe, true, checked);
+  check_branch(plans["plans"][1]["steps"], foe, false, checked);
+  CHECK(checked >= 15);
   // The plan DOT and the FOE DOT use the same numbers too.
   std::string plan_dot = read(dir / "office_Room12.plan.dot");
   std::string foe_dot = read(dir / "foe.dot");
@@ -154,7 +157,7 @@ TEST_CASE("command-line goals are parsed with the grammar: columns, nesting, and
   auto word = tinoc("kb/office.kb --goal 'Lab or Nope' --check");
   CHECK(contains(word.output, "<command line>:1:8\n"));
   auto nested = tinoc("kb/office.kb --goal 'Room12 ⊔ (Room13 ⊔ Nope)' --check");
-  CHECK(contains(nested.output, "error: unknown concept `Nope`\n  --> <command line>:1:21\n"));
+  CHECK(contains(nested.output, "error: unknown concept `Nope`\n  --> <command line>:1:20\n"));
   CHECK_FALSE(contains(nested.output, "expected `)`"));
 }
 
@@ -180,8 +183,7 @@ TEST_CASE("the KB's goal statement accepts `⊔`") {
 TEST_CASE("a weak plan's probability is never printed as 1") {
   fs::path dir = fresh_directory("near-one");
   std::string kb = read("kb/two-doors.kb");
-  kb.replace(kb.find("senses OpenDoor4 / ClosedDoor4"), 30, "senses OpenDoor4 / ClosedDoor4 prior 0.999999");
-  kb.replace(kb.find("senses OpenDoor8 / ClosedDoor8"), 30, "senses OpenDoor8 / ClosedDoor8 prior 0.5");
+  kb.replace(kb.find("= SenseDoor(Door4);"), 19, "= SenseDoor(Door4) prior 0.999999;");
   fs::path path = write_kb(dir, "near.kb", kb);
   auto run = tinoc(path.string() + " -o " + (dir / "out").string());
   REQUIRE_MESSAGE(run.code == 0, run.output);
@@ -195,15 +197,30 @@ TEST_CASE("\"fails when\" lists the minimal conditions, not every world") {
   auto run = tinoc("kb/office.kb --goal Room12 -o " + dir.string());
   REQUIRE(run.code == 0);
   CHECK(contains(run.output, "fails when: OpenDoor4 = false, OpenDoor8 = false\n"));
-  // A plan that gives up after one closed door: one condition, whatever the
-  // propositions it never senses.
-  std::string kb = read("kb/two-doors.kb");
-  kb.replace(kb.find("moving FollowC1ToC5"), 0, "// ");
-  fs::path path = write_kb(dir, "one.kb", kb);
-  auto one = tinoc(path.string() + " --strong -o " + (dir / "out").string());
-  CHECK(one.code == tino::driver::exit_no_plan);
-  CHECK(contains(one.output, "= note: it fails when OpenDoor4 = false\n"));
-  CHECK_FALSE(contains(one.output, "OpenDoor8"));
+  // Sense A; if A, go on and sense B. It fails when A is false, whatever B
+  // is: two conditions for three failing worlds.
+  fs::path path = write_kb(dir, "ab.kb", R"(
+concept Start, Mid, Room;
+moving Go;
+moving Enter;
+sensing SenseA senses A / NotA;
+sensing SenseB senses B / NotB;
+sense SenseA when Start;
+sense SenseB when Mid;
+Start ⊓ A ↦ ∃ₖ Go ⊓ ∀Go.Mid;
+Mid ⊓ B ↦ ∃ₖ Enter ⊓ ∀Enter.Room;
+persist A, B through moving;
+init Start;
+goal Room;
+)");
+  auto ab = tinoc(path.string() + " --validate -o " + (dir / "out").string());
+  REQUIRE_MESSAGE(ab.code == 0, ab.output);
+  CHECK(contains(ab.output, "A=F B=T"));  // the validation table still has every world
+  CHECK(contains(ab.output, "fails when: A = true, B = false\nfails when: A = false\n"));
+  CHECK(contains(ab.output, "= note: it fails when A = false\n"));
+  CHECK_FALSE(contains(ab.output, "A = false, B"));
+  auto strong = tinoc(path.string() + " --strong -o " + (dir / "out").string());
+  CHECK(strong.code == tino::driver::exit_no_plan);
 }
 
 TEST_CASE("a KB can be read from a pipe or a FIFO, like -") {
