@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <vector>
 
 namespace tino {
 namespace {
@@ -55,20 +54,22 @@ Glyph glyph_at(std::string_view text, std::uint32_t i) {
   return {i, length, std::string(text.substr(i, length)), 1};
 }
 
-std::vector<Glyph> glyphs_of(std::string_view text) {
-  std::vector<Glyph> glyphs;
+// Calls f(glyph) for each glyph of `text`, in order, without keeping them: a
+// line may be megabytes long.
+template <typename F>
+void for_each_glyph(std::string_view text, F f) {
   for (std::uint32_t i = 0; i < text.size();) {
-    glyphs.push_back(glyph_at(text, i));
-    i += glyphs.back().bytes;
+    Glyph g = glyph_at(text, i);
+    i += g.bytes;
+    f(g);
   }
-  return glyphs;
 }
 
 }  // namespace
 
 std::string escape_for_terminal(std::string_view text) {
   std::string out;
-  for (const Glyph& g : glyphs_of(text)) out += g.shown;
+  for_each_glyph(text, [&](const Glyph& g) { out += g.shown; });
   return out;
 }
 
@@ -84,15 +85,14 @@ std::string render_snippet(const SourceFile& file, const SourceLoc& loc, std::st
   const std::uint32_t begin = std::clamp(loc.begin, bounds.begin, bounds.end) - bounds.begin;
   const std::uint32_t end = std::clamp(loc.end, loc.begin, bounds.end) - bounds.begin;
 
-  std::vector<Glyph> glyphs = glyphs_of(text);
   std::uint64_t caret_from = 0;   // columns before the span
   std::uint64_t caret_width = 0;  // columns of the span
   std::uint64_t line_width = 0;
-  for (const Glyph& g : glyphs) {
+  for_each_glyph(text, [&](const Glyph& g) {
     if (g.offset < begin) caret_from += g.columns;
     else if (g.offset < std::max(end, begin + 1)) caret_width += g.columns;
     line_width += g.columns;
-  }
+  });
   caret_width = std::max<std::uint64_t>(caret_width, 1);  // an empty span, or one at the end of the line
 
   // The window of columns drawn: all of a short line; on a long one, some
@@ -106,10 +106,10 @@ std::string render_snippet(const SourceFile& file, const SourceLoc& loc, std::st
   }
   std::string shown = window_from > 0 ? "..." : "";
   std::uint64_t column = 0;
-  for (const Glyph& g : glyphs) {
+  for_each_glyph(text, [&](const Glyph& g) {
     if (column >= window_from && column + g.columns <= window_to) shown += g.shown;
     column += g.columns;
-  }
+  });
   if (window_to < line_width) shown += "...";
   std::uint64_t caret_column = (window_from > 0 ? 3 : 0) + (caret_from - window_from);
   std::uint64_t caret_end = std::min(caret_from + caret_width, std::max(window_to, caret_from + 1));

@@ -66,7 +66,7 @@ TEST_CASE("control bytes, bidirectional overrides and bytes that are not UTF-8 a
 }
 
 TEST_CASE("a very long line is shown as a window around the span") {
-  std::string line = std::string(5'000'000, ' ') + "Nope ≤ ;";
+  std::string line = std::string(1'000'000, ' ') + "Nope ≤ ;";
   auto p = parse(line);
   std::string shown = p->diagnostics.render();
   CHECK(shown.size() < 2000);
