@@ -9,13 +9,6 @@
 #   tino_add_robot(<executable> ACTIVITIES <target>... [LIBRARIES <library>...] [DEFAULT_MAP <file.map>])
 include_guard(GLOBAL)
 
-# tinoc's --vocabulary (checking a KB's bindings against manifests) comes with
-# the binding checks; until this tinoc has it, VOCABULARY manifests are built
-# and depended on but not passed. Set to ON where tinoc accepts the option.
-if(NOT DEFINED TINO_TINOC_ACCEPTS_VOCABULARY)
-  set(TINO_TINOC_ACCEPTS_VOCABULARY OFF)
-endif()
-
 # tino_add_activities: runs tinoc on the KB at build time (again whenever the
 # KB or a file it includes changes: tinoc writes a depfile) and makes a static
 # library of the generated activities, linked to Tino::activity. A KB error
@@ -75,9 +68,7 @@ function(tino_add_activities target)
       get_filename_component(manifest "${vocabulary}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
       list(APPEND manifest_dependencies "${manifest}")
     endif()
-    if(TINO_TINOC_ACCEPTS_VOCABULARY)
-      list(APPEND arguments --vocabulary "${manifest}")
-    endif()
+    list(APPEND arguments --vocabulary "${manifest}")
   endforeach()
   list(APPEND arguments ${A_OPTIONS})
 

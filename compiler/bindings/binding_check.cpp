@@ -54,7 +54,7 @@ class Checker {
               fmt::format("`{}` takes {}, but {} given", behavior->name, arguments(behavior->parameters.size()),
                           binding->arguments.size() == 1 ? "1 is" : fmt::format("{} are", binding->arguments.size())),
               binding->loc)
-          .notes.push_back({declared_in(*behavior), std::nullopt});
+          .note(declared_in(*behavior));
       return;
     }
     if (!map_) return;
@@ -64,17 +64,16 @@ class Checker {
 
  private:
   static std::string declared_in(const BehaviorSpec& behavior) {
-    return fmt::format("note: `{}` is declared in {}", behavior.signature(), behavior.manifest);
+    return fmt::format("`{}` is declared in {}", behavior.signature(), behavior.manifest);
   }
 
   void unknown_behavior(const ast::Identifier& name) {
     Diagnostic& d = diagnostics_.error(fmt::format("unknown behavior `{}`", name.text), name.loc);
     if (auto close = closest_name(name.text, vocabulary_.names()))
-      d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
-    d.notes.push_back({fmt::format("note: the behaviors are those of {}; a behavior of your own needs a manifest "
+      d.help(fmt::format("did you mean `{}`?", *close));
+    d.note(fmt::format("the behaviors are those of {}; a behavior of your own needs a manifest "
                                    "given with --vocabulary",
-                                   fmt::join(vocabulary_.manifests(), ", ")),
-                       std::nullopt});
+                                   fmt::join(vocabulary_.manifests(), ", ")));
   }
 
   void check_senses(const ast::Identifier& action, bool sensing, const BehaviorSpec& behavior, SourceLoc loc) {
@@ -84,20 +83,18 @@ class Checker {
           .error(fmt::format("moving action `{}` is bound to `{}`, which is a sensing behavior", action.text,
                              behavior.name),
                  loc)
-          .notes.push_back({fmt::format("help: declare it `sensing {} senses S / NotS = {}(...)`, or bind it to a "
+          .help(fmt::format("declare it `sensing {} senses S / NotS = {}(...)`, or bind it to a "
                                         "behavior that moves",
-                                        action.text, behavior.name),
-                            std::nullopt});
+                                        action.text, behavior.name));
       return;
     }
     Diagnostic& d = diagnostics_.error(
         fmt::format("sensing action `{}` is bound to `{}`, which senses nothing", action.text, behavior.name), loc);
     const std::vector<std::string> sensing_behaviors = vocabulary_.sensing_names();
     if (auto close = closest_name(behavior.name, sensing_behaviors))
-      d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
+      d.help(fmt::format("did you mean `{}`?", *close));
     else if (!sensing_behaviors.empty())
-      d.notes.push_back(
-          {fmt::format("note: the behaviors that sense are {}", fmt::join(sensing_behaviors, ", ")), std::nullopt});
+      d.note(fmt::format("the behaviors that sense are {}", fmt::join(sensing_behaviors, ", ")));
   }
 
   void check_unbound(const ast::Identifier& action, bool sensing) {
@@ -107,11 +104,10 @@ class Checker {
           .warning(fmt::format("action `{}` has no binding, and no vocabulary has a behavior `{}`", action.text,
                                action.text),
                    action.loc)
-          .notes.push_back({fmt::format("note: the generated code asks the runtime for the behavior `{}` with no "
+          .note(fmt::format("the generated code asks the runtime for the behavior `{}` with no "
                                         "artifacts; bind the action (`= Behavior(...)`) or declare `{}` in a "
                                         "manifest given with --vocabulary",
-                                        action.text, action.text),
-                            std::nullopt});
+                                        action.text, action.text));
       return;
     }
     // The runtime will make `Name()`: check it as that binding.
@@ -122,7 +118,7 @@ class Checker {
                              "takes {}",
                              action.text, behavior->name, behavior->name, arguments(behavior->parameters.size())),
                  action.loc)
-          .notes.push_back({declared_in(*behavior), std::nullopt});
+          .note(declared_in(*behavior));
     }
   }
 
@@ -136,17 +132,16 @@ class Checker {
       Diagnostic& d =
           diagnostics_.error(fmt::format("`{}` is not in the map {}", argument.text, map_->path), argument.loc);
       if (auto close = closest_name(argument.text, map_names(parameter)))
-        d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
-      d.notes.push_back({"note: " + wanted, std::nullopt});
+        d.help(fmt::format("did you mean `{}`?", *close));
+      d.note(wanted);
       return;
     }
     if (parameter.accepts(*found)) return;
     Diagnostic& d = diagnostics_.error(
         fmt::format("`{}` is {} in the map, but {}", argument.text, article_kind(*found), wanted), argument.loc);
-    d.notes.push_back(
-        {fmt::format("note: `{}` is defined here", argument.text), map_->object_loc(sources_, argument.text)});
+    d.note(fmt::format("`{}` is defined here", argument.text), map_->object_loc(sources_, argument.text));
     if (auto close = closest_name(argument.text, map_names(parameter)))
-      d.notes.push_back({fmt::format("help: did you mean `{}`?", *close), std::nullopt});
+      d.help(fmt::format("did you mean `{}`?", *close));
   }
 
   // The map's objects the parameter accepts, for did-you-mean.

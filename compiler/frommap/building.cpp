@@ -100,9 +100,8 @@ class Reader {
     const auto check = [&](const std::string& name, std::string_view type) {
       if (!is_kb_name(name))
         diagnostics_.error(fmt::format("the {} `{}` cannot be a KB name", type, name), at(name))
-            .notes.push_back({"note: a KB name is letters, digits and `_`, not starting with a digit, and not a "
-                              "reserved word (docs/language.md)",
-                              std::nullopt});
+            .note("a KB name is letters, digits and `_`, not starting with a digit, and not a "
+                              "reserved word (docs/language.md)");
     };
     for (const auto& c : map_.corridors) check(c.name, "TinoCorridor");
     for (const auto& r : map_.rooms) check(r.name, "TinoRoom");
@@ -118,13 +117,11 @@ class Reader {
                                                      door.name, door.joins[0], door.joins[1]),
                                          at(door.name));
       if (map_.find_room(door.joins[0]) && map_.find_corridor(door.joins[1]))
-        d.notes.push_back({fmt::format("help: write the corridor first, `joins={},{}`: EnterDoor goes from a door's "
+        d.help(fmt::format("write the corridor first, `joins={},{}`: EnterDoor goes from a door's "
                                        "first place into its second",
-                                       door.joins[1], door.joins[0]),
-                           std::nullopt});
+                                       door.joins[1], door.joins[0]));
       else
-        d.notes.push_back(
-            {"note: the standard vocabulary's EnterDoor and ExitDoor go between a corridor and a room", std::nullopt});
+        d.note("the standard vocabulary's EnterDoor and ExitDoor go between a corridor and a room");
       return;
     }
     bool placed = true;
@@ -132,9 +129,8 @@ class Reader {
       diagnostics_
           .error(fmt::format("the gap of door `{}` is not on the boundary of its room `{}`", door.name, room->name),
                  at(door.name))
-          .notes.push_back({fmt::format("note: `{}` is the rectangle ({}, {}) to ({}, {})", room->name, room->min.x,
-                                        room->min.y, room->max.x, room->max.y),
-                            at(room->name)});
+          .note(fmt::format("`{}` is the rectangle ({}, {}) to ({}, {})", room->name, room->min.x,
+                                        room->min.y, room->max.x, room->max.y), at(room->name));
       placed = false;
     }
     const Point gap_mid = door.gap.midpoint();
@@ -145,7 +141,7 @@ class Reader {
                              "from it, half the corridor's width)",
                              door.name, metres(off), corridor->name, metres(corridor->width_mm / 2)),
                  at(door.name))
-          .notes.push_back({fmt::format("note: `{}` is defined here", corridor->name), at(corridor->name)});
+          .note(fmt::format("`{}` is defined here", corridor->name), at(corridor->name));
       placed = false;
     }
     if (!placed) return;
@@ -170,11 +166,11 @@ class Reader {
       });
       if (!has_door)
         diagnostics_.error(fmt::format("room `{}` has no door", room.name), at(room.name))
-            .notes.push_back({"help: add a TinoDoor with `joins=<corridor>,<room>` in its description", std::nullopt});
+            .help("add a TinoDoor with `joins=<corridor>,<room>` in its description");
       for (std::size_t j = 0; j < i; ++j) {
         if (!overlap(map_.rooms[j], room)) continue;
         diagnostics_.error(fmt::format("room `{}` overlaps room `{}`", room.name, map_.rooms[j].name), at(room.name))
-            .notes.push_back({fmt::format("note: `{}` is defined here", map_.rooms[j].name), at(map_.rooms[j].name)});
+            .note(fmt::format("`{}` is defined here", map_.rooms[j].name), at(map_.rooms[j].name));
       }
     }
   }
@@ -204,11 +200,9 @@ class Reader {
           .warning(fmt::format("corridor `{}` ends on the middle of `{}`: no move is generated between them", a.name,
                                b.name),
                    at(a.name))
-          .notes.push_back(
-              {fmt::format("note: the runtime's FollowCorridor meets corridors at the ends of their centre "
+          .note(fmt::format("the runtime's FollowCorridor meets corridors at the ends of their centre "
                            "lines; split `{}` there into two corridors",
-                           b.name),
-               std::nullopt});
+                           b.name));
       return;
     }
   }

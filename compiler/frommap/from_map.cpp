@@ -30,9 +30,8 @@ bool names_unique(const Building& building, const Names& names, const bindings::
         fmt::format("`{}` would name two things in the KB: it comes from `{}` and from {}", name, object, first),
         located.object_loc(sources, object));
     if (!it->second.empty())
-      d.notes.push_back(
-          {fmt::format("note: `{}` is defined here", it->second), located.object_loc(sources, it->second)});
-    d.notes.push_back({"help: rename one of them in the map", std::nullopt});
+      d.note(fmt::format("`{}` is defined here", it->second), located.object_loc(sources, it->second));
+    d.help("rename one of them in the map");
   }
   return ok;
 }

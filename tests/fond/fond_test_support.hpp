@@ -36,7 +36,7 @@ inline Emitted emit(Compiled& c, const std::string& name = "test", bool skip_irr
   REQUIRE((goal.from || model.init));
   Emitted e;
   e.init = reasoner.store().get(reasoner.normalize(goal.from ? *goal.from : *model.init));
-  e.goals.push_back(reasoner.normalize(goal.goal));
+  e.goals.push_back(reasoner.normalize(goal.alternatives.front()));
   e.pddl = tino::fond::emit_fond_pddl(reasoner, e.init, e.goals, name, {"test.kb", "", "", 20'000, skip_irrelevant_sensing});
   return e;
 }
