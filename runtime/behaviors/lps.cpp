@@ -24,14 +24,15 @@ double normalise_angle(double rad) {
 }
 
 Lps::Lps(const map::Map& map, pioneer::RobotParams params, Pose start, LpsOptions options)
-    : map_(map), params_(std::move(params)), start_(start), options_(options), pose_(start) {}
+    : map_(map), params_(std::move(params)), anchor_(start), options_(options), pose_(start) {}
 
 void Lps::update(const pioneer::RobotState& state) {
-  // Odometry is a frame fixed at the start pose: rotate it into the map.
-  const double c = std::cos(start_.th_rad), s = std::sin(start_.th_rad);
-  pose_.x_mm = start_.x_mm + c * state.x_mm - s * state.y_mm;
-  pose_.y_mm = start_.y_mm + s * state.x_mm + c * state.y_mm;
-  pose_.th_rad = normalise_angle(start_.th_rad + state.th_rad);
+  // Odometry is a frame fixed at the anchor: rotate it into the map.
+  odometry_ = {state.x_mm, state.y_mm, state.th_rad};
+  const double c = std::cos(anchor_.th_rad), s = std::sin(anchor_.th_rad);
+  pose_.x_mm = anchor_.x_mm + c * state.x_mm - s * state.y_mm;
+  pose_.y_mm = anchor_.y_mm + s * state.x_mm + c * state.y_mm;
+  pose_.th_rad = normalise_angle(anchor_.th_rad + state.th_rad);
   cycle_ = state.sip_count;
   vel_mm_s_ = state.vel_mm_s;
   stalled_cycles_ = (state.left_stall || state.right_stall) ? stalled_cycles_ + 1 : 0;
@@ -44,12 +45,27 @@ void Lps::update(const pioneer::RobotState& state) {
     echo.heading_rad = sonar.pose.heading_deg * kDeg;
     echo.sensor = {sonar.pose.x_mm, sonar.pose.y_mm};
     echo.echo = sonar.updated_at_sip > 0 && sonar.range_mm > 0 && sonar.range_mm < params_.max_sonar_range_mm - 1;
+    echo.fresh = sonar.updated_at_sip == state.sip_count;
     sonars_.push_back(echo);
-    if (echo.echo && sonar.updated_at_sip == state.sip_count) points_.push_back({to_map(echo.hit()), cycle_});
+    if (echo.echo && echo.fresh) points_.push_back({to_map(echo.hit()), cycle_});
   }
   std::erase_if(points_, [this](const ObstaclePoint& p) {
     return p.seen_at + options_.keep_cycles < cycle_ || distance_to(p.where) > options_.keep_radius_mm;
   });
+}
+
+void Lps::relocate(const Pose& pose) {
+  // Each kept echo keeps its place in the robot's frame.
+  for (auto& point : points_) {
+    const Local local = to_robot(point.where);
+    const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad);
+    point.where = {pose.x_mm + c * local.x - s * local.y, pose.y_mm + s * local.x + c * local.y};
+  }
+  anchor_.th_rad = normalise_angle(pose.th_rad - odometry_.th_rad);
+  const double c = std::cos(anchor_.th_rad), s = std::sin(anchor_.th_rad);
+  anchor_.x_mm = pose.x_mm - (c * odometry_.x_mm - s * odometry_.y_mm);
+  anchor_.y_mm = pose.y_mm - (s * odometry_.x_mm + c * odometry_.y_mm);
+  pose_ = {pose.x_mm, pose.y_mm, normalise_angle(pose.th_rad)};
 }
 
 Local Lps::to_robot(map::Point p) const {

@@ -1,8 +1,9 @@
 #pragma once
 // The local perceptual space (thesis, section 3.2.3, Saphira's LPS): where the
 // robot is, what its sonars see, and the map's artifacts placed around it.
-// Localisation is by odometry only: the map pose is the start pose composed
-// with the odometry the robot reports (no registration against the map yet).
+// The map pose is an anchor composed with the odometry the robot reports;
+// localisation (runtime/localisation) moves the anchor with relocate() when
+// the sonars' walls say where the robot really is.
 
 #include <cstdint>
 #include <vector>
@@ -30,6 +31,7 @@ struct SonarEcho {
   double heading_rad = 0;      // on the robot, 0 forward
   Local sensor;                // the transducer's place on the robot
   bool echo = false;           // false at (or beyond) the maximum range: nothing seen
+  bool fresh = false;          // read in this cycle (a Pioneer 1 fires its sonars in turn)
   Local hit() const;           // where the echo came from, robot frame
 };
 
@@ -58,6 +60,12 @@ class Lps {
   const map::Map& map() const { return map_; }
   const pioneer::RobotParams& params() const { return params_; }
   const Pose& pose() const { return pose_; }
+  // The odometry of the last state, in the odometry's own frame.
+  const Pose& odometry() const { return odometry_; }
+  // From now on the robot is at `pose`: the odometry is re-anchored there and
+  // the kept echoes move with the robot, so that they stay where they were
+  // seen relative to it.
+  void relocate(const Pose& pose);
   std::uint64_t cycle() const { return cycle_; }
   const std::vector<SonarEcho>& sonars() const { return sonars_; }
   // Cycles in a row with a wheel stalled (0 when moving freely).
@@ -80,8 +88,9 @@ class Lps {
  private:
   const map::Map& map_;
   pioneer::RobotParams params_;
-  Pose start_;
+  Pose anchor_;    // the map pose where the odometry would read (0, 0, 0)
   LpsOptions options_;
+  Pose odometry_;
   Pose pose_;
   std::vector<ObstaclePoint> points_;
   std::uint64_t cycle_ = 0;

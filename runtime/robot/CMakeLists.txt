@@ -2,7 +2,7 @@
 # SIP cycle), the loop over a Pioneer link, and the tino-robot program.
 add_library(tino_robot_runtime controller.cpp link_runner.cpp)
 target_include_directories(tino_robot_runtime PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
-target_link_libraries(tino_robot_runtime PUBLIC tino_behaviors tino_executor tino_pioneer)
+target_link_libraries(tino_robot_runtime PUBLIC tino_behaviors tino_executor tino_localisation tino_pioneer)
 
 # The program links the office KB's generated activities (generated/ is
 # tinoc's output, compiled here rather than edited).

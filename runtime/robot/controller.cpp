@@ -6,10 +6,14 @@ namespace tino::robot {
 
 Controller::Controller(const map::Map& map, pioneer::RobotParams params, behaviors::Pose start,
                        executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
-    : lps_(map, std::move(params), start), catalogue_(lps_, blender_, tuning), executor_(catalogue_, std::move(hooks)) {}
+    : lps_(map, std::move(params), start),
+      localiser_(map),
+      catalogue_(lps_, blender_, tuning),
+      executor_(catalogue_, std::move(hooks)) {}
 
 behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
   lps_.update(state);
+  if (localiser_.enabled()) lps_.relocate(localiser_.update(lps_));
   blender_.begin_cycle();
   executor_.step();
   return blender_.evaluate(lps_);

@@ -11,6 +11,7 @@
 #include "behaviors/fuzzy_blender.hpp"
 #include "behaviors/lps.hpp"
 #include "executor/robot_executor.hpp"
+#include "localisation/localiser.hpp"
 #include "map/map.hpp"
 #include "pioneer/robot_params.hpp"
 #include "pioneer/robot_state.hpp"
@@ -27,8 +28,9 @@ class Controller {
   Controller& operator=(const Controller&) = delete;
 
   void start(activity::Activity activity) { executor_.start(std::move(activity)); }
-  // One cycle: the LPS takes the new state, the behaviors step and post their
-  // wishes, the blender turns them into the velocities to send.
+  // One cycle: the LPS takes the new state, the localiser corrects its pose
+  // against the map, the behaviors step and post their wishes, the blender
+  // turns them into the velocities to send.
   behaviors::MotionCommand cycle(const pioneer::RobotState& state);
   bool running() const { return executor_.running(); }
   void stop_all() noexcept { executor_.stop_all(); }
@@ -36,9 +38,13 @@ class Controller {
   const behaviors::Lps& lps() const { return lps_; }
   const behaviors::FuzzyBlender& blender() const { return blender_; }
   const executor::RobotExecutor& executor() const { return executor_; }
+  // On by default; switched off, the pose is odometry alone.
+  localisation::Localiser& localiser() { return localiser_; }
+  const localisation::Localiser& localiser() const { return localiser_; }
 
  private:
   behaviors::Lps lps_;
+  localisation::Localiser localiser_;
   behaviors::FuzzyBlender blender_;
   behaviors::Catalogue catalogue_;
   executor::RobotExecutor executor_;

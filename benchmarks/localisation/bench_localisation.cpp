@@ -1,0 +1,99 @@
+// Localisation benchmark (issue 10, section 1): three PATROL rounds of the
+// office in lock-step with tino-sim's odometry errors, with and without
+// localisation. Prints the localisation step's cost per cycle and the whole
+// control cycle's (median, p95, max; CPU time of the thread, and the cycle's
+// wall time, which on a shared machine includes being preempted), the worst
+// error against the simulator's truth, and with --svg writes the
+// error-over-time plot: docs/localisation-error.svg is
+//   bench_localisation --odometry-error -0.05 --odometry-turn-error -0.05 --svg docs/localisation-error.svg
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <numbers>
+
+#include "error_plot.hpp"
+#include "patrol.hpp"
+
+namespace {
+
+using namespace tino;
+
+struct Spread {
+  double median_us = 0, p95_us = 0, max_us = 0;
+  std::size_t at_max = 0, over_1ms = 0;  // the cycle of the maximum; cycles over 1 ms
+};
+
+Spread spread(std::vector<std::chrono::nanoseconds> times) {
+  if (times.empty()) return {};
+  const auto worst = std::max_element(times.begin(), times.end());
+  const auto at_max = static_cast<std::size_t>(worst - times.begin());
+  const auto over = static_cast<std::size_t>(
+      std::count_if(times.begin(), times.end(), [](auto t) { return t > std::chrono::milliseconds(1); }));
+  std::sort(times.begin(), times.end());
+  auto at = [&](double q) {
+    return std::chrono::duration<double, std::micro>(times[static_cast<std::size_t>(q * (times.size() - 1))]).count();
+  };
+  return {at(0.5), at(0.95), at(1.0), at_max, over};
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Localisation against the map: cost per cycle and error against the simulator's truth");
+  test::PatrolOptions options;
+  options.distance_error = 0.05;
+  options.turn_error = 0.05;
+  std::string svg;
+  bool trace = false;
+  app.add_option("--odometry-error", options.distance_error, "odometry's distance scale error")->capture_default_str();
+  app.add_option("--odometry-turn-error", options.turn_error, "odometry's turn scale error")->capture_default_str();
+  app.add_option("--rounds", options.rounds, "PATROL rounds")->capture_default_str();
+  app.add_option("--seed", options.seed, "the simulator's sonar noise seed")->capture_default_str();
+  app.add_option("--svg", svg, "write the error-over-time plot, with and without localisation");
+  app.add_flag("--trace", trace, "print the error every second of robot time");
+  app.add_option("--echo-updates", options.echo_updates, "correct from each echo")->capture_default_str();
+  app.add_option("--segment-updates", options.segment_updates, "correct from wall segments")->capture_default_str();
+  CLI11_PARSE(app, argc, argv);
+
+  constexpr double kDeg = 180 / std::numbers::pi;
+  std::vector<test::PatrolRun> runs;
+  for (const bool localisation : {true, false}) {
+    auto run_options = options;
+    run_options.localisation = localisation;
+    auto run = test::run_patrol(test::office_map(), run_options);
+    const Spread step = spread(run.localisation_times), cycle = spread(run.cycle_times),
+                 wall = spread(run.cycle_wall_times);
+    fmt::print("{} localisation, odometry errors {:+.0f}% distance, {:+.0f}% turn, {} rounds:\n",
+               localisation ? "with" : "without", options.distance_error * 100, options.turn_error * 100,
+               options.rounds);
+    fmt::print("  {} ({} plans succeeded), {} cycles ({:.0f} s of robot time), {} corrections\n",
+               run.failure.empty() ? "completed" : run.failure, run.plans_succeeded.size(), run.errors.size(),
+               run.errors.size() * 0.1, run.corrections);
+    fmt::print("  worst error against the truth: {:.0f} mm, {:.2f} deg\n", run.max_position_mm(),
+               run.max_heading_rad() * kDeg);
+    if (localisation)
+      fmt::print("  localisation step, CPU per cycle:   median {:6.1f} us, p95 {:6.1f} us, max {:7.1f} us\n",
+                 step.median_us, step.p95_us, step.max_us);
+    fmt::print("  whole control cycle, CPU per cycle: median {:6.1f} us, p95 {:6.1f} us, max {:7.1f} us (cycle {}), "
+               "{} cycles over 1 ms\n",
+               cycle.median_us, cycle.p95_us, cycle.max_us, cycle.at_max, cycle.over_1ms);
+    fmt::print("  whole control cycle, wall time:     median {:6.1f} us, p95 {:6.1f} us, max {:7.1f} us\n",
+               wall.median_us, wall.p95_us, wall.max_us);
+    if (trace)
+      for (std::size_t i = 0; i < run.errors.size(); i += 10)
+        fmt::print("    {:6.1f} s  {:5.0f} mm  {:5.2f} deg\n", run.errors[i].time_s, run.errors[i].position_mm,
+                   run.errors[i].heading_rad * kDeg);
+    runs.push_back(std::move(run));
+  }
+  if (!svg.empty()) {
+    test::write_error_plot(svg,
+                           fmt::format("PATROL, 3 rounds, odometry {:+.0f}% distance and {:+.0f}% turn",
+                                       options.distance_error * 100, options.turn_error * 100),
+                           {{"with localisation", runs[0].errors}, {"odometry only", runs[1].errors}});
+    fmt::print("wrote {}\n", svg);
+  }
+  return runs[0].completed(options.rounds) ? 0 : 1;
+}

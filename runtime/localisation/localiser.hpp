@@ -1,0 +1,96 @@
+#pragma once
+// Localisation against the map (thesis 3.2.2, "artifact updating"): each
+// cycle the odometry moves the estimate; every few cycles the echoes of the
+// last two seconds are turned into wall segments (wall_extraction.hpp), each
+// segment is matched to the map wall it can only be (map_walls.hpp: near the
+// estimate, overlapping it, inside the filter's gate, no rival line inside it
+// too), and the matched walls correct the estimate (pose_filter.hpp). The LPS
+// is then relocated to the estimate, so behaviors, doors and their approach
+// points all come from the corrected pose.
+
+#include <cstdint>
+#include <deque>
+#include <optional>
+
+#include "behaviors/lps.hpp"
+#include "localisation/map_walls.hpp"
+#include "localisation/pose_filter.hpp"
+#include "localisation/wall_extraction.hpp"
+#include "map/map.hpp"
+
+namespace tino::localisation {
+
+struct LocaliserOptions {
+  bool enabled = true;
+  std::uint64_t window_cycles = 20;     // the echoes one extraction uses: 2 s
+  std::uint64_t update_every = 2;       // cycles between extractions
+  double gate_mahalanobis2 = 9.21;      // chi-square, 2 degrees of freedom, 99%
+  double min_overlap_mm = 200;          // of a seen wall with its map wall (or half its length)
+  double min_travel_mm = 20;            // between two extractions, or a turn of:
+  double min_turn_rad = 0.02;           // standing still, the same echoes say nothing new
+  // Every echo is also checked against the wall it came from (beam_model.hpp):
+  bool echo_updates = true;
+  bool segment_updates = false;         // see docs/localisation.md: measured worse
+  double beam_half_width_rad = 0.22;    // 12.5 degrees
+  double max_incidence_rad = 0.44;      // 25 degrees: beyond, a wall may not echo (specular)
+  double echo_sigma_mm = 20;            // an echo's range error: this plus
+  double echo_sigma_fraction = 0.02;    // this fraction of the range
+  double echo_gate_mahalanobis2 = 6.63; // chi-square, 1 degree of freedom, 99%
+  double certain_echo_rad = 0.35;       // 20 degrees: a wall met squarer than this always echoes
+  double beam_edge_sigma_rad = 0.035;   // 2 degrees: how well the beam's edge is known
+  double corner_margin_mm = 100;        // echoes this near a wall's end are not used
+  ExtractionOptions extraction;
+  FilterOptions filter;
+};
+
+// What the last cycle did, for logs and tests.
+struct LocaliserStep {
+  int walls_seen = 0;
+  int walls_matched = 0;
+  int walls_rejected = 0;   // outside every gate, or ambiguous
+  int echoes_used = 0;
+  int echoes_rejected = 0;  // no wall in the beam at that range, or outside the gate
+};
+
+class Localiser {
+ public:
+  explicit Localiser(const map::Map& map, LocaliserOptions options = {});
+
+  // One cycle, after the LPS took the robot's state: the pose the LPS should
+  // take. The first call starts the estimate at the LPS's pose.
+  behaviors::Pose update(const behaviors::Lps& lps);
+
+  bool enabled() const { return options_.enabled; }
+  // Switching off leaves the LPS on odometry from where it is; switching on
+  // again starts a new estimate there.
+  void set_enabled(bool on);
+
+  // Nothing before the first update.
+  const std::optional<PoseFilter>& filter() const { return filter_; }
+  const LocaliserStep& last_step() const { return last_step_; }
+  std::uint64_t corrections() const { return corrections_; }
+
+ private:
+  struct Echo {
+    EchoPoint point;  // map frame, as placed by the estimate of its cycle
+    std::uint64_t cycle = 0;
+  };
+  void remember_echoes(const behaviors::Lps& lps);
+  void correct_from_walls(std::uint64_t cycle);
+  void correct_from_echoes(const behaviors::Lps& lps);
+  // The rigid motion from the estimate `before` to the current one, applied to the echoes.
+  void move_echoes(const behaviors::Pose& before);
+
+  WallMap walls_;
+  LocaliserOptions options_;
+  std::optional<PoseFilter> filter_;
+  behaviors::Pose last_odometry_;
+  std::deque<Echo> echoes_;
+  double travel_since_extraction_mm_ = 0, turn_since_extraction_rad_ = 0;
+  std::uint64_t last_extraction_ = 0;
+  LocaliserStep last_step_;
+  std::uint64_t corrections_ = 0;
+  double max_range_mm_ = 5000;
+};
+
+}  // namespace tino::localisation
