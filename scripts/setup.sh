@@ -13,6 +13,7 @@ packages=(
   graphviz              # renders the FOE DOT in a test
   libopencv-dev         # stereo: StereoBM, image I/O
   libfuzzylite-dev      # Saphira-style fuzzy behaviors
+  libeigen3-dev         # localisation: the pose filter's matrices
   clang libclang-rt-14-dev  # libFuzzer targets
 )
 

@@ -1,10 +1,10 @@
 #include "localisation/localiser.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "localisation/beam_model.hpp"
-#include <numbers>
 
 namespace tino::localisation {
 

@@ -13,6 +13,7 @@ namespace tino::test {
 namespace {
 
 constexpr double kWidth = 900, kPanelHeight = 220, kLeft = 70, kRight = 20, kTop = 40, kGap = 50;
+constexpr std::size_t kMaxPoints = 600;
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd"};
 
 struct Panel {
@@ -53,7 +54,10 @@ std::string error_plot_svg(const std::string& title, const std::vector<ErrorSeri
     double top_value = panel.bound * 1.2;
     for (const auto& s : series)
       for (const auto& sample : s.samples) top_value = std::max(top_value, panel.value(sample));
-    top_value = nice_ceiling(top_value);
+    // Drift without localisation runs to metres: clip the axis at four times
+    // the bound, so that the bound and a localised run stay readable.
+    const bool clipped = top_value > 4 * panel.bound;
+    top_value = clipped ? 4 * panel.bound : nice_ceiling(top_value);
     const double y0 = kTop + p * (kPanelHeight + kGap);
     auto x_of = [&](double t) { return kLeft + t / end_s * plot_width; };
     auto y_of = [&](double v) { return y0 + kPanelHeight - v / top_value * kPanelHeight; };
@@ -64,15 +68,24 @@ std::string error_plot_svg(const std::string& title, const std::vector<ErrorSeri
       svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", kLeft - 6, y_of(v) + 4, v);
     }
     svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" transform=\"rotate(-90 {} {:.1f})\" text-anchor=\"middle\">{} ({})</text>\n",
-                       18, y0 + kPanelHeight / 2, 18, y0 + kPanelHeight / 2, panel.name, panel.unit);
+                       18, y0 + kPanelHeight / 2, 18, y0 + kPanelHeight / 2, panel.name,
+                       clipped ? panel.unit + ", clipped" : panel.unit);
     svg += fmt::format("<line x1=\"{}\" y1=\"{:.1f}\" x2=\"{}\" y2=\"{:.1f}\" stroke=\"#444\" stroke-dasharray=\"6 4\"/>\n",
                        kLeft, y_of(panel.bound), kLeft + plot_width, y_of(panel.bound));
     svg += fmt::format("<text x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\" fill=\"#444\">bound {:g} {}</text>\n",
                        kLeft + plot_width - 4, y_of(panel.bound) - 4, panel.bound, panel.unit);
     for (std::size_t i = 0; i < series.size(); ++i) {
+      // At most kMaxPoints points a line: the largest error of each run of
+      // samples, so that no peak is lost.
+      const auto& samples = series[i].samples;
+      const std::size_t bucket = std::max<std::size_t>(1, (samples.size() + kMaxPoints - 1) / kMaxPoints);
       std::string points;
-      for (const auto& sample : series[i].samples)
-        points += fmt::format("{:.1f},{:.1f} ", x_of(sample.time_s), y_of(std::min(panel.value(sample), top_value)));
+      for (std::size_t first = 0; first < samples.size(); first += bucket) {
+        const std::size_t last = std::min(samples.size(), first + bucket);
+        double worst = 0;
+        for (std::size_t k = first; k < last; ++k) worst = std::max(worst, panel.value(samples[k]));
+        points += fmt::format("{:.1f},{:.1f} ", x_of(samples[first].time_s), y_of(std::min(worst, top_value)));
+      }
       svg += fmt::format("<polyline fill=\"none\" stroke=\"{}\" stroke-width=\"1.2\" points=\"{}\"/>\n",
                          kColours[i % std::size(kColours)], points);
     }
@@ -87,8 +100,8 @@ std::string error_plot_svg(const std::string& title, const std::vector<ErrorSeri
                      kLeft + plot_width / 2, axis_y + 34);
   for (std::size_t i = 0; i < series.size(); ++i)
     svg += fmt::format("<rect x=\"{:.1f}\" y=\"{}\" width=\"14\" height=\"3\" fill=\"{}\"/><text x=\"{:.1f}\" y=\"{}\">{}</text>\n",
-                       kLeft + 10 + 200.0 * i, kTop + 8, kColours[i % std::size(kColours)], kLeft + 28 + 200.0 * i,
-                       kTop + 13, series[i].label);
+                       kWidth - kRight - 360 + 180.0 * i, 14, kColours[i % std::size(kColours)],
+                       kWidth - kRight - 342 + 180.0 * i, 19, series[i].label);
   svg += "</svg>\n";
   return svg;
 }

@@ -233,6 +233,7 @@ TEST_CASE("lock-step: odometry off by a few percent (distance and turn) still ta
     sim::Simulation simulation(sim::World(office_map()), *pioneer::find_robot_params("pion1m"), scenario, options);
     test::LockStep lockstep(simulation);
     robot::Controller controller(office_map(), simulation.params(), robot::home_pose(office_map()));
+    controller.localiser().set_enabled(false);  // dead reckoning alone (tests/localisation: with it)
     controller.start(generated::office::COND_PLAN_FOR_Room12());
     lockstep.run(controller, 3000);
     CHECK(controller.executor().outcome() == Outcome::succeeded);
