@@ -1,12 +1,13 @@
 #pragma once
 // Localisation against the map (thesis 3.2.2, "artifact updating"): each
-// cycle the odometry moves the estimate; every few cycles the echoes of the
-// last two seconds are turned into wall segments (wall_extraction.hpp), each
-// segment is matched to the map wall it can only be (map_walls.hpp: near the
-// estimate, overlapping it, inside the filter's gate, no rival line inside it
-// too), and the matched walls correct the estimate (pose_filter.hpp). The LPS
-// is then relocated to the estimate, so behaviors, doors and their approach
-// points all come from the corrected pose.
+// cycle the odometry moves the estimate (pose_filter.hpp), then every fresh
+// sonar echo is matched to the map wall it can only have come from and
+// corrects the estimate through the beam model (beam_model.hpp). Optionally
+// (off by default, measured worse: docs/localisation.md) wall segments
+// extracted from the last two seconds of echoes (wall_extraction.hpp) are
+// matched to the map's lines and correct it too. The LPS is then relocated
+// to the estimate, so behaviors, doors and their approach points all come
+// from the corrected pose.
 
 #include <cstdint>
 #include <deque>
@@ -22,24 +23,28 @@ namespace tino::localisation {
 
 struct LocaliserOptions {
   bool enabled = true;
-  std::uint64_t window_cycles = 20;     // the echoes one extraction uses: 2 s
-  std::uint64_t update_every = 2;       // cycles between extractions
-  double gate_mahalanobis2 = 9.21;      // chi-square, 2 degrees of freedom, 99%
-  double min_overlap_mm = 200;          // of a seen wall with its map wall (or half its length)
-  double min_travel_mm = 20;            // between two extractions, or a turn of:
-  double min_turn_rad = 0.02;           // standing still, the same echoes say nothing new
-  // Every echo is also checked against the wall it came from (beam_model.hpp):
+
+  // Each echo against the wall in its beam (beam_model.hpp).
   bool echo_updates = true;
-  bool segment_updates = false;         // see docs/localisation.md: measured worse
   double beam_half_width_rad = 0.22;    // 12.5 degrees
   double max_incidence_rad = 0.44;      // 25 degrees: beyond, a wall may not echo (specular)
+  double certain_echo_rad = 0.35;       // 20 degrees: a wall met squarer than this always echoes
+  double corner_margin_mm = 100;        // echoes this near a wall's end are not used
   double echo_sigma_mm = 20;            // an echo's range error: this plus
   double echo_sigma_fraction = 0.02;    // this fraction of the range
-  double echo_gate_mahalanobis2 = 6.63; // chi-square, 1 degree of freedom, 99%
-  double certain_echo_rad = 0.35;       // 20 degrees: a wall met squarer than this always echoes
   double beam_edge_sigma_rad = 0.035;   // 2 degrees: how well the beam's edge is known
-  double corner_margin_mm = 100;        // echoes this near a wall's end are not used
+  double echo_gate_mahalanobis2 = 6.63; // chi-square, 1 degree of freedom, 99%
+
+  // Wall segments against the map's lines (wall_extraction.hpp).
+  bool segment_updates = false;         // see docs/localisation.md: measured worse
+  std::uint64_t window_cycles = 20;     // the echoes one extraction uses: 2 s
+  std::uint64_t update_every = 2;       // cycles between extractions
+  double min_travel_mm = 20;            // between two extractions, or a turn of:
+  double min_turn_rad = 0.02;           // standing still, the same echoes say nothing new
+  double min_overlap_mm = 200;          // of a seen wall with its map wall (or half its length)
+  double gate_mahalanobis2 = 9.21;      // chi-square, 2 degrees of freedom, 99%
   ExtractionOptions extraction;
+
   FilterOptions filter;
 };
 

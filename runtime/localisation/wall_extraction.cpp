@@ -13,10 +13,6 @@ namespace tino::localisation {
 
 namespace {
 
-double signed_distance(const Line& line, map::Point p) {
-  return p.x * std::cos(line.alpha_rad) + p.y * std::sin(line.alpha_rad) - line.r_mm;
-}
-
 // An echo with what every candidate line needs of it, computed once.
 struct Echo {
   const EchoPoint* source;
@@ -98,12 +94,6 @@ Fit fit_feet(const std::vector<const Echo*>& echoes, Line line) {
 }  // namespace
 
 double WallSegment::length() const { return std::hypot(b.x - a.x, b.y - a.y); }
-
-bool beam_sees_square_on(const EchoPoint& echo, const Line& line, const ExtractionOptions& options) {
-  const Echo e{&echo, 0, std::cos(echo.beam_rad), std::sin(echo.beam_rad)};
-  const auto [tx, ty] = towards(e, Candidate(line));
-  return e.beam_x * tx + e.beam_y * ty >= std::cos(options.beam_half_width_rad + options.beam_margin_rad);
-}
 
 std::vector<WallSegment> extract_walls(std::span<const EchoPoint> echoes, const ExtractionOptions& options) {
   std::vector<Echo> all;

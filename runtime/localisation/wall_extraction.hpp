@@ -48,14 +48,10 @@ struct WallSegment {
   Line line;                   // in the frame of the points
   map::Point a, b;             // the extreme inliers projected on the line
   int points = 0;
-  // Covariance of (alpha, r) of the fit: [0] var alpha, [1] cov, [2] var r.
+  // Covariance of the fit's (alpha, r).
   double var_alpha = 0, cov_alpha_r = 0, var_r = 0;
   double length() const;
 };
-
-// Whether the beam from `sensor` along `beam_rad` contains the normal from
-// the sensor to `line`, within the options' lobe and margin.
-bool beam_sees_square_on(const EchoPoint& echo, const Line& line, const ExtractionOptions& options);
 
 std::vector<WallSegment> extract_walls(std::span<const EchoPoint> echoes, const ExtractionOptions& options = {});
 

@@ -65,6 +65,20 @@ TEST_CASE("localisation: three PATROL rounds with odometry 5% short in distance 
   CHECK(std::filesystem::file_size(svg) > 1000);
 }
 
+TEST_CASE("localisation: three PATROL rounds with the distance and turn errors of opposite signs stay within the bound") {
+  for (const double sign : {1.0, -1.0}) {
+    CAPTURE(sign);
+    test::PatrolOptions options;
+    options.distance_error = 0.05 * sign;
+    options.turn_error = -0.05 * sign;
+    const auto run = test::run_patrol(test::office_map(), options);
+    MESSAGE(summary(run));
+    CHECK(run.completed(options.rounds));
+    CHECK(run.max_position_mm() < kBoundMm);
+    CHECK(run.max_heading_rad() < kBoundRad);
+  }
+}
+
 TEST_CASE("localisation: without it, the same PATROL runs drift beyond the bound, whichever the sign") {
   for (const double sign : {1.0, -1.0}) {
     CAPTURE(sign);
