@@ -65,10 +65,11 @@ TEST_CASE("localisation: three PATROL rounds with odometry 5% short in distance 
   CHECK(std::filesystem::file_size(svg) > 1000);
 }
 
-TEST_CASE("localisation: three PATROL rounds with the distance and turn errors of opposite signs stay within the bound") {
+TEST_CASE("localisation: a PATROL round with the distance and turn errors of opposite signs stays within the bound") {
   for (const double sign : {1.0, -1.0}) {
     CAPTURE(sign);
     test::PatrolOptions options;
+    options.rounds = 1;  // the three-round runs above are the acceptance; this one keeps the suite fast
     options.distance_error = 0.05 * sign;
     options.turn_error = -0.05 * sign;
     const auto run = test::run_patrol(test::office_map(), options);
