@@ -46,6 +46,7 @@ int main(int argc, char** argv) {
   test::PatrolOptions options;
   options.distance_error = 0.05;
   options.turn_error = 0.05;
+  options.time_localisation = true;
   std::string svg;
   bool trace = false;
   app.add_option("--odometry-error", options.distance_error, "odometry's distance scale error")->capture_default_str();

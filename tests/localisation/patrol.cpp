@@ -94,16 +94,17 @@ PatrolRun run_patrol(const map::Map& office, const PatrolOptions& options) {
       run.cycle_wall_times.push_back(clock_type::now() - begin);
       lockstep.command(command);
 
-      shadow_lps.update(state);
-      const auto shadow_begin = thread_cpu_time();
-      if (shadow.enabled()) shadow_lps.relocate(shadow.update(shadow_lps));
-      run.localisation_times.push_back(thread_cpu_time() - shadow_begin);
+      if (options.time_localisation) {
+        shadow_lps.update(state);
+        const auto shadow_begin = thread_cpu_time();
+        if (shadow.enabled()) shadow_lps.relocate(shadow.update(shadow_lps));
+        run.localisation_times.push_back(thread_cpu_time() - shadow_begin);
+      }
 
       const auto& truth = simulation.truth().pose;
       const auto& estimate = controller.lps().pose();
       run.errors.push_back({simulation.time_s(), std::hypot(estimate.x_mm - truth.x_mm, estimate.y_mm - truth.y_mm),
                             std::abs(behaviors::normalise_angle(estimate.th_rad - truth.th_rad))});
-      if (options.stop_beyond_mm > 0 && run.errors.back().position_mm > options.stop_beyond_mm) break;
     }
     const auto& trace = controller.executor().trace();
     if (controller.running()) {

@@ -22,8 +22,9 @@ struct PatrolOptions {
   int rounds = 3;
   std::uint64_t seed = 5;
   std::uint64_t max_cycles_per_plan = 3000;
-  // Stop at the first cycle whose error passes these (0: run on).
-  double stop_beyond_mm = 0;
+  // Time the localisation step on its own (a shadow LPS and localiser fed
+  // the same states): for the benchmark, twice the localisation work.
+  bool time_localisation = false;
 };
 
 struct ErrorSample {
@@ -37,9 +38,9 @@ struct PatrolRun {
   std::string failure;         // the plan and step that failed, if one did
   std::vector<ErrorSample> errors;  // one per cycle
   std::uint64_t corrections = 0;
-  // The CPU time of each controller cycle and of the localisation step in
-  // it (the thread's own, so that other processes taking the core do not
-  // count), and the wall time of each cycle.
+  // The CPU time of each controller cycle and (with time_localisation) of
+  // the localisation step in it, the thread's own, so that other processes
+  // taking the core do not count; and the wall time of each cycle.
   std::vector<std::chrono::nanoseconds> cycle_times, localisation_times, cycle_wall_times;
   bool completed(int rounds) const { return failure.empty() && plans_succeeded.size() == 4u * rounds; }
   double max_position_mm() const;
