@@ -14,6 +14,7 @@ set(tino_exported_libraries
   tino_pioneer_protocol pioneer_protocol
   tino_pioneer pioneer
   tino_behaviors behaviors
+  tino_localisation localisation
   tino_robot_runtime robot_runtime
   tino_robot_program robot_program)
 set(tino_exported_programs tinoc tino-sim tino-drive tino-robot)
@@ -34,7 +35,7 @@ install(TARGETS ${tino_export_targets} ${tino_exported_programs} EXPORT TinoTarg
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The headers keep their part folders (`#include "activity/activity.hpp"`).
-foreach(part activity executor map pioneer behaviors robot)
+foreach(part activity executor map pioneer behaviors localisation robot)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/${part} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tino
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

@@ -21,7 +21,8 @@ function(tino_add_patrol suffix label activities)
   endif()
 endfunction()
 
-tino_add_activities(tino_surveillance_activities KB ${PROJECT_SOURCE_DIR}/kb/surveillance.kb WEAK)
+# tino_surveillance_activities: tinoc's surveillance plans, made by
+# tino_add_activities in runtime/robot (tino-robot knows them too).
 tino_add_patrol("" "tinoc surveillance" tino_surveillance_activities)
 add_executable(tino-patrol patrol/run_patrol.cpp)
 target_link_libraries(tino-patrol PRIVATE tino_patrol CLI11::CLI11 fmt::fmt)

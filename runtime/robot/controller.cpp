@@ -9,6 +9,7 @@ namespace tino::robot {
 Controller::Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, pioneer::RobotParams params,
                        behaviors::Pose start, executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
     : lps_(map, std::move(params), start),
+      localiser_(map),
       catalogue_(vocabulary, lps_, blender_, tuning),
       executor_(catalogue_, std::move(hooks)) {}
 
@@ -18,6 +19,7 @@ Controller::Controller(const map::Map& map, pioneer::RobotParams params, behavio
 
 behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
   lps_.update(state);
+  if (localiser_.enabled()) lps_.relocate(localiser_.update(lps_));
   blender_.begin_cycle();
   executor_.step();
   return blender_.evaluate(lps_);

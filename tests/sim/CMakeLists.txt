@@ -5,11 +5,7 @@ tino_add_test(tino_sim_tests
 add_dependencies(tino_sim_tests tino-sim tino-drive)
 
 # DetectLight, PickUp and PutDown against the simulator, alone and in the
-# mail and surveillance plans tinoc generated (generated/ is compiled, not edited).
+# mail and surveillance plans tinoc makes (tino_add_activities, runtime/robot).
 tino_add_test(tino_sim_behavior_tests
   SOURCES test_behaviors_lockstep.cpp
-    ${PROJECT_SOURCE_DIR}/generated/mail/mail_activities.cpp
-    ${PROJECT_SOURCE_DIR}/generated/surveillance/surveillance_activities.cpp
-  LIBS tino_robot_runtime tino_sim_core LABELS sim behaviors)
-target_include_directories(tino_sim_behavior_tests PRIVATE
-  ${PROJECT_SOURCE_DIR}/generated/mail ${PROJECT_SOURCE_DIR}/generated/surveillance)
+  LIBS tino_robot_runtime tino_sim_core tino_mail_activities tino_surveillance_activities LABELS sim behaviors)
