@@ -106,7 +106,7 @@ TEST_CASE("with a map: an artifact it does not have, or of a kind the parameter 
                  "error: `Room12` is a room in the map, but parameter `door` of `EnterDoor` takes a door\n"
                  "  --> test.kb:2:22\n"));
   // The note points at the map's line that defines Room12.
-  CHECK(contains(c.diagnostics, "note: `Room12` is defined here (at "));
+  CHECK(contains(c.diagnostics, "note: `Room12` is defined here\n"));
   CHECK(contains(c.diagnostics, fmt::format("office.map:{}:", line_of("ICON \"Room12\""))));
   CHECK(contains(c.diagnostics,
                  "error: `Room12` is a room in the map, but parameter `to` of `FollowCorridor` takes a door "
@@ -140,7 +140,8 @@ TEST_CASE("an action without a binding: checked as Name() when a behavior has it
 TEST_CASE("a mismatch inside a family says which member it is") {
   const Checked c = check("for D in 4, 9 {\n  moving EnterD$D = EnterDoor(Door$D);\n}\n");
   CHECK(contains(c.diagnostics, "error: `Door9` is not in the map "));
-  CHECK(contains(c.diagnostics, "in the family expanded at test.kb:1:1 with D = 9"));
+  CHECK(contains(c.diagnostics, "note: in this expansion of the family\n  --> test.kb:1:1\n"));
+  CHECK(contains(c.diagnostics, "^^^ with D = 9"));
   CHECK_FALSE(contains(c.diagnostics, "`Door4` is not"));
 }
 

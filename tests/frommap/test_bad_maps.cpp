@@ -40,8 +40,11 @@ Refusal from_map(const std::string& name, const std::string& text) {
 }
 
 // "--> <map>:<line of the object>:"
+// The arrow stands one column left of the snippet's gutter, which is as wide
+// as the line number (rustc's layout).
 std::string at_object(const Refusal& r, const std::string& label) {
-  return fmt::format("  --> {}:{}:", r.path, line_containing(r.text, fmt::format("ICON \"{}\"", label)));
+  const auto line = line_containing(r.text, fmt::format("ICON \"{}\"", label));
+  return fmt::format("{}--> {}:{}:", std::string(fmt::format("{}", line).size() + 1, ' '), r.path, line);
 }
 
 }  // namespace
@@ -100,8 +103,10 @@ TEST_CASE("a door must go from a corridor into a room") {
 }
 
 TEST_CASE("a label that cannot be a KB name, and labels whose KB names clash") {
-  Refusal r = from_map("label", replaced(replaced(office, "ICON \"Room13\"", "ICON \"Room-13\""), "Corridor5,Room13",
-                                         "Corridor5,Room-13"));
+  // The room's door and lamp name it too.
+  Refusal r = from_map("label", replaced(replaced(replaced(office, "ICON \"Room13\"", "ICON \"Room-13\""),
+                                                  "Corridor5,Room13", "Corridor5,Room-13"),
+                                         "room=Room13", "room=Room-13"));
   CHECK(r.code == 1);
   CHECK(contains(r.output, "error: the TinoRoom `Room-13` cannot be a KB name\n" + at_object(r, "Room-13")));
   r = from_map(

@@ -45,10 +45,11 @@ TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: 
   r = run("--activity COND_PLAN_FOR_Room99");
   CHECK(r.code == 2);
   CHECK(has(r, "tino-robot: error: no activity named `COND_PLAN_FOR_Room99` (known: office:COND_PLAN_FOR_Room12, "
-               "office:COND_PLAN_FOR_Room13, two-doors:COND_PLAN_FOR_Room12, two-doors-one-open:COND_PLAN_FOR_Room12)"));
-  r = run("--activity mail:COND_PLAN_FOR_PkgRoom12");
+               "office:COND_PLAN_FOR_Room13, two-doors:COND_PLAN_FOR_Room12, two-doors-one-open:COND_PLAN_FOR_Room12, "
+               "mail:COND_PLAN_FOR_PkgRoom12, surveillance:COND_PLAN_FOR_LightRoom10Off"));
+  r = run("--activity robocup:COND_PLAN_FOR_Goal");
   CHECK(r.code == 2);
-  CHECK(has(r, "tino-robot: error: no KB named `mail` (known: office, two-doors, two-doors-one-open)"));
+  CHECK(has(r, "tino-robot: error: no KB named `robocup` (known: office, two-doors, two-doors-one-open, mail, surveillance)"));
   r = run("--activity two-doors:COND_PLAN_FOR_Room13");
   CHECK(r.code == 2);
   CHECK(has(r, "no activity named `two-doors:COND_PLAN_FOR_Room13`"));
@@ -71,7 +72,13 @@ TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: 
   CHECK(r.code == 2);
   r = run("--list");
   CHECK(r.code == 0);
-  CHECK(r.output == "office:COND_PLAN_FOR_Room12\noffice:COND_PLAN_FOR_Room13\ntwo-doors:COND_PLAN_FOR_Room12\ntwo-doors-one-open:COND_PLAN_FOR_Room12\n");
+  CHECK(r.output ==
+        "office:COND_PLAN_FOR_Room12\noffice:COND_PLAN_FOR_Room13\ntwo-doors:COND_PLAN_FOR_Room12\n"
+        "two-doors-one-open:COND_PLAN_FOR_Room12\nmail:COND_PLAN_FOR_PkgRoom12\n"
+        "surveillance:COND_PLAN_FOR_LightRoom10Off\nsurveillance:COND_PLAN_FOR_LightRoom11Off\n"
+        "surveillance:COND_PLAN_FOR_LightRoom12Off\nsurveillance:COND_PLAN_FOR_LightRoom13Off\n"
+        "surveillance:COND_PLAN_FOR_Room10\nsurveillance:COND_PLAN_FOR_Room11\nsurveillance:COND_PLAN_FOR_Room12\n"
+        "surveillance:COND_PLAN_FOR_Room13\n");
 }
 
 TEST_CASE("tino-robot: the office plan into Room12 through Door4 on tino-sim") {
