@@ -4,13 +4,16 @@
 # listing, FOE), draws the plan and the two-door FOE, checks the simulated
 # Pioneer with tino-drive, then runs the generated controller for Room12 on it
 # (tino-robot: executor, fuzzy behaviors, Pioneer link) with Door4 closed, so
-# that the plan takes its long branch through Door8. Outputs go to out/.
+# that the plan takes its long branch through Door8. Last, a building that is
+# not the thesis's: Tino is installed into out/prefix, and examples/lab (a
+# user's own map, KB and behavior) is built against it with find_package and
+# run on tino-sim. Outputs go to out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 
 cmake -S . -B build-demo -G Ninja -DCMAKE_BUILD_TYPE=Release -DBUILD_TESTING=OFF -DTINO_BENCHMARKS=OFF >/dev/null
-cmake --build build-demo -j "${TINO_JOBS:-2}" --target tinoc tino-sim tino-drive tino-patrol tino-robot
+cmake --build build-demo -j "${TINO_JOBS:-2}" --target tinoc tino-sim tino-drive tino-patrol tino-robot tino-stereo tino_stereo_calib
 tinoc=build-demo/compiler/driver/tinoc
 mkdir -p out
 
@@ -33,11 +36,11 @@ echo "== PATROL (section 8.2) on the generated plans, in a scripted world =="
 build-demo/examples/tino-patrol PATROL --rounds 1 --all-doors-open || true
 
 echo
-# Starts tino-sim on a free port with the given options; sets $sim and $port.
+# Starts tino-sim on a free port with the given map and options; sets $sim and $port.
 start_sim() {
-  local log=$1
-  shift
-  stdbuf -oL build-demo/runtime/sim/tino-sim --map kb/office.map --port 0 "$@" > "$log" 2>&1 &
+  local log=$1 map=$2
+  shift 2
+  stdbuf -oL build-demo/runtime/sim/tino-sim --map "$map" --port 0 "$@" > "$log" 2>&1 &
   sim=$!
   port=""
   for _ in $(seq 50); do
@@ -54,7 +57,7 @@ stop_sim() {
 trap 'kill $sim 2>/dev/null || true' EXIT
 
 echo "== the simulated Pioneer in the office (tino-sim + tino-drive) =="
-start_sim out/sim.log --speed 4 --svg out/sim-run.svg
+start_sim out/sim.log kb/office.map --speed 4 --svg out/sim-run.svg
 if [[ -n $port ]]; then
   build-demo/runtime/drive/tino-drive -r "tcp:127.0.0.1:$port" -s "vel 300; wait 3; rvel 30; wait 3; stop" || true
 fi
@@ -62,12 +65,29 @@ stop_sim
 
 echo
 echo "== the generated COND_PLAN_FOR_Room12 drives the simulated robot, Door4 closed =="
-start_sim out/mission.log --speed 10 --door Door4=closed --svg out/room12-run.svg
+start_sim out/mission.log kb/office.map --speed 10 --door Door4=closed --svg out/room12-run.svg
 if [[ -n $port ]]; then
   build-demo/runtime/robot/tino-robot -r "tcp:127.0.0.1:$port" -m kb/office.map -a COND_PLAN_FOR_Room12 || true
 fi
 stop_sim
 
 echo
+echo "== a KB from a map: tinoc --from-map kb/office.map (the thesis's semi-automatic translation) =="
+"$tinoc" --from-map kb/office.map --init Corridor1 --goal Room12 -o out/office-from-map.kb
+"$tinoc" out/office-from-map.kb --map kb/office.map -o out/office-from-map | head -20
+
+echo
+echo "== your own robot: examples/lab built through the installed package, LabFront closed =="
+cmake --install build-demo --prefix "$PWD/out/prefix" >/dev/null
+cmake -S examples/lab -B build-demo-lab -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$PWD/out/prefix" >/dev/null
+cmake --build build-demo-lab -j "${TINO_JOBS:-2}"
+start_sim out/lab.log examples/lab/lab.map --speed 10 --door LabFront=closed --svg out/lab-run.svg
+if [[ -n $port ]]; then
+  build-demo-lab/lab-robot -r "tcp:127.0.0.1:$port" -a COND_PLAN_FOR_Docked || true
+fi
+stop_sim
+
+echo
 echo "written: out/office/ (activities, plans JSON, Colbert, plan DOT/SVG, FOE DOT/JSON),"
-echo "         out/two-doors/foe.svg, out/sim-run.svg, out/room12-run.svg (the robot's path)"
+echo "         out/two-doors/foe.svg, out/sim-run.svg, out/room12-run.svg (the robot's path),"
+echo "         out/office-from-map.kb, out/prefix/ (Tino installed), out/lab-run.svg (the lab robot's path)"

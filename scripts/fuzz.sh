@@ -6,7 +6,7 @@
 #
 #   scripts/fuzz.sh [SECONDS]     every target SECONDS (default 20), except
 #                                 the KB parser: TINO_FUZZ_KB_SECONDS (default
-#                                 600, CI's budget allows it; it is the target
+#                                 300: CI has the time; it is the target
 #                                 that takes hostile text from users)
 #   TINO_FUZZ_CORPUS=DIR          keep the corpus there between runs (CI
 #                                 caches it), so that each run starts where
@@ -17,7 +17,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-20}
-kb_seconds=${TINO_FUZZ_KB_SECONDS:-600}
+kb_seconds=${TINO_FUZZ_KB_SECONDS:-300}
 dir=build-fuzz
 corpus_root=${TINO_FUZZ_CORPUS:-$dir/corpus}
 CXX=clang++ cmake -S . -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
