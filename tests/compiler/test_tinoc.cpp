@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "compile_helpers.hpp"
 #include "support/run_command.hpp"
 
@@ -20,19 +21,7 @@ using Run = tino::test::CommandResult;
 
 Run tinoc(const std::string& arguments) { return tino::test::run_command(std::string(TINOC_PATH) + " " + arguments); }
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-fs::path fresh_directory(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("tino-tinoc-test-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_directory(const std::string& name) { return tino::test::fresh_directory("tino-tinoc-test-", name); }
 
 }  // namespace
 
@@ -98,7 +87,7 @@ TEST_CASE("several goals and tasks in one call, one activity each, repeated name
   fs::path dir = fresh_directory("tasks");
   Run run = tinoc("kb/office.kb --goal Room11 --goal Room12 --task Room10:Room11 --emit colbert -o " + dir.string());
   REQUIRE(run.code == 0);
-  std::string colbert = read(dir / "office.colbert");
+  std::string colbert = tino::test::read_file(dir / "office.colbert");
   CHECK(contains(colbert, "act COND_PLAN_FOR_Room11()"));
   CHECK(contains(colbert, "act COND_PLAN_FOR_Room12()"));
   CHECK(contains(colbert, "act COND_PLAN_FOR_Room11_2()"));
@@ -110,8 +99,8 @@ TEST_CASE("--emit fond-pddl writes a domain and a problem per goal") {
   REQUIRE_MESSAGE(run.code == 0, run.output);
   for (const char* goal : {"Room12", "Room13"}) {
     CAPTURE(goal);
-    std::string domain = read(dir / fmt::format("office_{}.domain.pddl", goal));
-    std::string problem = read(dir / fmt::format("office_{}.problem.pddl", goal));
+    std::string domain = tino::test::read_file(dir / fmt::format("office_{}.domain.pddl", goal));
+    std::string problem = tino::test::read_file(dir / fmt::format("office_{}.problem.pddl", goal));
     CHECK(contains(domain, "; KB: kb/office.kb"));
     CHECK(contains(domain, "(oneof"));
     CHECK(contains(problem, "(:goal"));
@@ -133,8 +122,8 @@ TEST_CASE("--dot and --json write the FOE, --stats counts it") {
                   " --stats -o " + dir.string());
   REQUIRE(run.code == 0);
   CHECK(contains(run.output, "states: 20\nedges: 36\n"));
-  CHECK(contains(read(dir / "foe.dot"), "digraph FOE {"));
-  CHECK(contains(read(dir / "foe.json"), "\"format\": \"tino-foe\""));
+  CHECK(contains(tino::test::read_file(dir / "foe.dot"), "digraph FOE {"));
+  CHECK(contains(tino::test::read_file(dir / "foe.json"), "\"format\": \"tino-foe\""));
 }
 
 // generated/<name>/ holds what `tinoc kb/<name>.kb --weak --emit colbert -o
@@ -154,7 +143,7 @@ TEST_CASE("generated/ is what tinoc generates from kb/ today") {
     for (const auto& file : fs::directory_iterator(entry.path())) {
       if (file.path().filename() == "README.md") continue;
       CHECK_MESSAGE(fs::exists(dir / file.path().filename()), file.path().string() << " is no longer generated");
-      CHECK_MESSAGE(read(file.path()) == read(dir / file.path().filename()),
+      CHECK_MESSAGE(tino::test::read_file(file.path()) == tino::test::read_file(dir / file.path().filename()),
                     file.path().string() << " is out of date: run scripts/regenerate.sh");
     }
     for (const auto& file : fs::directory_iterator(dir)) {

@@ -14,6 +14,7 @@
 #include <set>
 #include <sstream>
 
+#include "support/files.hpp"
 #include "compile_helpers.hpp"
 #include "driver/exit_codes.hpp"
 #include "support/run_command.hpp"
@@ -28,19 +29,7 @@ tino::test::CommandResult tinoc(const std::string& arguments) {
   return tino::test::run_command(std::string(TINOC_PATH) + " " + arguments);
 }
 
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-fs::path fresh_directory(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() / ("tino-tinoc-runs-" + name);
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
+fs::path fresh_directory(const std::string& name) { return tino::test::fresh_directory("tino-tinoc-runs-", name); }
 
 fs::path write_kb(const fs::path& dir, const std::string& name, const std::string& text) {
   fs::path path = dir / name;
@@ -90,16 +79,16 @@ TEST_CASE("one FOE per run: the plan's state numbers name the same states in the
   auto run = tinoc(fmt::format("kb/office.kb --goal Room12 --goal Room13 --emit plan-dot --dot {0}/foe.dot --json {0}/foe.json -o {0}",
                                dir.string()));
   REQUIRE_MESSAGE(run.code == 0, run.output);
-  Json plans = Json::parse(read(dir / "office_plans.json"));
-  Json foe = Json::parse(read(dir / "foe.json"));
+  Json plans = Json::parse(tino::test::read_file(dir / "office_plans.json"));
+  Json foe = Json::parse(tino::test::read_file(dir / "foe.json"));
   int checked = 0;
   REQUIRE(plans["plans"].size() == 2);
   check_branch(plans["plans"][0]["steps"], foe, true, checked);
   check_branch(plans["plans"][1]["steps"], foe, false, checked);
   CHECK(checked >= 15);
   // The plan DOT and the FOE DOT use the same numbers too.
-  std::string plan_dot = read(dir / "office_Room12.plan.dot");
-  std::string foe_dot = read(dir / "foe.dot");
+  std::string plan_dot = tino::test::read_file(dir / "office_Room12.plan.dot");
+  std::string foe_dot = tino::test::read_file(dir / "foe.dot");
   for (const Json& step : plans["plans"][0]["steps"]) {
     int state = step["state"];
     if (state == 0) continue;
@@ -146,7 +135,7 @@ TEST_CASE("--stats reports the FOE the planner built, and builds it whole only f
   auto whole = tinoc("kb/office.kb --goal Room12 --stats -o " + dir.string() + " --json " + (dir / "foe.json").string());
   REQUIRE(whole.code == 0);
   CHECK_FALSE(contains(whole.output, "FOE: partial"));
-  std::size_t states = Json::parse(read(dir / "foe.json"))["states"].size();
+  std::size_t states = Json::parse(tino::test::read_file(dir / "foe.json"))["states"].size();
   CHECK(contains(whole.output, fmt::format("states: {}\n", states)));
 }
 
@@ -165,24 +154,24 @@ TEST_CASE("a disjunctive goal's activity name keeps its structure") {
   fs::path dir = fresh_directory("names");
   auto run = tinoc("kb/office.kb --goal 'Room12 ⊔ (Room13 ⊓ OpenDoor6)' --weak --emit colbert -o " + dir.string());
   REQUIRE_MESSAGE(run.code == 0, run.output);
-  CHECK(contains(read(dir / "office.colbert"), "act COND_PLAN_FOR_Know_Room12_or_Room13_and_OpenDoor6()"));
+  CHECK(contains(tino::test::read_file(dir / "office.colbert"), "act COND_PLAN_FOR_Know_Room12_or_Room13_and_OpenDoor6()"));
   CHECK(contains(run.output, "goal Room12 ⊔ (Room13 ⊓ OpenDoor6)"));
 }
 
 TEST_CASE("the KB's goal statement accepts `⊔`") {
   fs::path dir = fresh_directory("goal-or");
-  std::string kb = read("kb/two-doors.kb");
+  std::string kb = tino::test::read_file("kb/two-doors.kb");
   kb.replace(kb.find("goal Room12;"), 12, "goal Know4: OpenDoor4 ⊔ ClosedDoor4;");
   fs::path path = write_kb(dir, "two.kb", kb);
   auto run = tinoc(path.string() + " --emit colbert -o " + (dir / "out").string());
   REQUIRE_MESSAGE(run.code == 0, run.output);
   CHECK(contains(run.output, "kind: strong\n"));
-  CHECK(contains(read(dir / "out" / "two.colbert"), "COND_PLAN_FOR_Know4"));
+  CHECK(contains(tino::test::read_file(dir / "out" / "two.colbert"), "COND_PLAN_FOR_Know4"));
 }
 
 TEST_CASE("a weak plan's probability is never printed as 1") {
   fs::path dir = fresh_directory("near-one");
-  std::string kb = read("kb/two-doors.kb");
+  std::string kb = tino::test::read_file("kb/two-doors.kb");
   kb.replace(kb.find("= SenseDoor(Door4);"), 19, "= SenseDoor(Door4) prior 0.999999;");
   fs::path path = write_kb(dir, "near.kb", kb);
   auto run = tinoc(path.string() + " -o " + (dir / "out").string());
@@ -251,7 +240,7 @@ TEST_CASE("a clash in a reachable state is reported with a shortest path from in
   // The planner goes the long way round (C1 -> C5 -> C7 -> D8) before it
   // meets the clash after EnterD8; breadth first it is 4 actions.
   fs::path dir = fresh_directory("clash");
-  std::string kb = read("kb/two-doors.kb");
+  std::string kb = tino::test::read_file("kb/two-doors.kb");
   kb.replace(kb.find("CloseToDoor8 ⊓ OpenDoor8 ↦ ∃ₖ EnterD8 ⊓ ∀EnterD8.Room12;"),
              std::string("CloseToDoor8 ⊓ OpenDoor8 ↦ ∃ₖ EnterD8 ⊓ ∀EnterD8.Room12;").size(),
              "concept Dark;\ndisjoint Dark, Room12;\nCloseToDoor8 ⊓ OpenDoor8 ↦ ∃ₖ EnterD8 ⊓ ∀EnterD8.Room12 ⊓ ∀EnterD8.Dark;");

@@ -19,18 +19,12 @@
 #include <sstream>
 #include <string>
 
+#include "support/files.hpp"
 #include "support/run_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 void write(const fs::path& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary);
@@ -62,7 +56,7 @@ TEST_CASE("every golden diagnostic case prints what its expected.stderr says, wi
     CAPTURE(name);
     fs::path out = fs::temp_directory_path() / ("tino-golden-" + name);
     fs::remove_all(out);
-    std::string args = fs::exists(dir / "args") ? trimmed(read(dir / "args")) : "--check";
+    std::string args = fs::exists(dir / "args") ? trimmed(tino::test::read_file(dir / "args")) : "--check";
     replace_all(args, "$OUT", out.string());
     // Standard error only: the subshell's stdout goes nowhere.
     tino::test::CommandResult run = tino::test::run_command(
@@ -73,9 +67,9 @@ TEST_CASE("every golden diagnostic case prints what its expected.stderr says, wi
       write(dir / "expected.code", fmt::format("{}\n", run.code));
     } else {
       REQUIRE_MESSAGE(fs::exists(dir / "expected.stderr"), name << ": no expected.stderr; run scripts/bless-diagnostics.sh");
-      CHECK_MESSAGE(run.output == read(dir / "expected.stderr"),
+      CHECK_MESSAGE(run.output == tino::test::read_file(dir / "expected.stderr"),
                     name << ": standard error differs from expected.stderr:\n" << run.output);
-      CHECK_MESSAGE(fmt::format("{}\n", run.code) == read(dir / "expected.code"), name << ": exit code " << run.code);
+      CHECK_MESSAGE(fmt::format("{}\n", run.code) == tino::test::read_file(dir / "expected.code"), name << ": exit code " << run.code);
     }
     ++cases;
   }

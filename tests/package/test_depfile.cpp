@@ -8,16 +8,12 @@
 #include <iterator>
 #include <string>
 
+#include "support/files.hpp"
 #include "support/run_command.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 }  // namespace
 
@@ -33,7 +29,7 @@ TEST_CASE("tinoc --depfile: the generated files depend on the KB and every file 
                                (dir / "two_doors_one_open_activities.cpp").string() + " " +
                                (dir / "two-doors-one-open_plans.json").string() + ": \\\n  " + kb + " \\\n  " +
                                TINO_SOURCE_DIR "/kb/two-doors.kb\n";
-  CHECK(read(dir / "out.d") == expected);
+  CHECK(tino::test::read_file(dir / "out.d") == expected);
 }
 
 TEST_CASE("tinoc --depfile: a KB that does not compile writes no depfile and fails") {

@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "support/files.hpp"
 #include "map/map.hpp"
 #include "sim/sim_server.hpp"
 #include "support/run_command.hpp"
@@ -35,11 +36,6 @@ std::string quoted(const fs::path& path) { return "'" + path.string() + "'"; }
 
 test::CommandResult cmake(const std::string& arguments) {
   return test::run_command(fmt::format("'{}' {}", TINO_PACKAGE_CMAKE, arguments));
-}
-
-std::string read(const fs::path& path) {
-  std::ifstream in(path);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 // A fresh prefix and a fresh build of the example.
@@ -91,7 +87,7 @@ TEST_CASE("package: examples/lab built against the installed Tino reaches its go
   install_and_build_the_example();
   // Its manifest, written from its own registration code.
   REQUIRE(fs::exists(build / "lab-robot"));
-  const auto manifest = nlohmann::json::parse(read(build / "lab.vocabulary.json"));
+  const auto manifest = nlohmann::json::parse(tino::test::read_file(build / "lab.vocabulary.json"));
   CHECK(manifest["tino_vocabulary"] == 1);
   CHECK(manifest["name"] == "lab");
   REQUIRE(manifest["behaviors"].size() == 1);
@@ -104,7 +100,7 @@ TEST_CASE("package: examples/lab built against the installed Tino reaches its go
 
   // Its robot on tino-sim in every door world of its plan, checked against the simulator's truth.
   const map::Map map = map::load_map(TINO_SOURCE_DIR "/examples/lab/lab.map");
-  const auto plans = nlohmann::json::parse(read(build / "lab_activities.tinoc/lab_plans.json"));
+  const auto plans = nlohmann::json::parse(tino::test::read_file(build / "lab_activities.tinoc/lab_plans.json"));
   REQUIRE(plans["plans"].size() == 1);
   const auto& plan = plans["plans"][0];
   REQUIRE(plan["activity"] == "COND_PLAN_FOR_Docked");
@@ -144,7 +140,7 @@ TEST_CASE("package: examples/lab built against the installed Tino reaches its go
 
   // An error in the KB fails the build with tinoc's diagnostic, located in the KB.
   const fs::path kb = source / "lab.kb";
-  const std::string good = read(kb);
+  const std::string good = tino::test::read_file(kb);
   std::ofstream(kb, std::ios::app) << "moving Fly = Soar(Hal);\nHal ↦ ∃ₖ Fly;\n";
   const auto r = cmake(fmt::format("--build {}", quoted(build)));
   std::ofstream(kb, std::ios::trunc) << good;
@@ -168,5 +164,5 @@ TEST_CASE("package: examples/lab built against the installed Tino reaches its go
   r2 = cmake(fmt::format("--build {} --target lab_behaviors_manifest", quoted(from_tree)));
   INFO(r2.output);
   CHECK(r2.code == 0);
-  CHECK(read(from_tree / "lab.vocabulary.json") == read(build / "lab.vocabulary.json"));
+  CHECK(tino::test::read_file(from_tree / "lab.vocabulary.json") == tino::test::read_file(build / "lab.vocabulary.json"));
 }
