@@ -67,7 +67,7 @@ TEST_CASE("overlapping rooms") {
   CHECK(r.code == 1);
   CHECK(contains(r.output, "error: room `Room14` overlaps room `Room10`\n" + at_object(r, "Room14")));
   CHECK(contains(r.output, "error: room `Room14` overlaps room `Room11`\n"));
-  CHECK(contains(r.output, "note: `Room10` is defined here (at " + r.path));
+  CHECK(contains(r.output, "note: `Room10` is defined here\n" + at_object(r, "Room10")));
 }
 
 TEST_CASE("a door that joins an unknown place: the map reader's error, located") {
