@@ -74,7 +74,7 @@ stop_sim
 echo
 echo "== a KB from a map: tinoc --from-map kb/office.map (the thesis's semi-automatic translation) =="
 "$tinoc" --from-map kb/office.map --init Corridor1 --goal Room12 -o out/office-from-map.kb
-"$tinoc" out/office-from-map.kb --map kb/office.map -o out/office-from-map | head -20
+"$tinoc" out/office-from-map.kb --map kb/office.map -o out/office-from-map
 
 echo
 echo "== your own robot: examples/lab built through the installed package, LabFront closed =="
