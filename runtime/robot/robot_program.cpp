@@ -143,7 +143,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   }
   const auto pose = controller.lps().pose();
   link.close();
-  fmt::print("{} {} after {:.1f} s of robot time ({} cycles, {:.1f} s wall); odometry puts the robot at ({:.0f}, {:.0f}) in {}\n",
+  fmt::print("{} {} after {:.1f} s of robot time ({} cycles, {:.1f} s wall); localised at ({:.0f}, {:.0f}) in {}\n",
              activity_name, report.stopped_because.empty() ? std::string(to_string(report.outcome)) : "stopped: " + report.stopped_because,
              report.cycles * 0.1, report.cycles, report.wall_s, pose.x_mm, pose.y_mm,
              map.place_at(pose.point()).empty() ? "no known place" : map.place_at(pose.point()));
