@@ -14,6 +14,7 @@
 #include "pioneer/command.hpp"
 #include "pioneer/gripper.hpp"
 #include "pioneer/simulator_packets.hpp"
+#include "framed_bytes.hpp"
 #include "sim/protocol_session.hpp"
 
 using namespace tino;
@@ -22,14 +23,7 @@ using pioneer::Command;
 
 namespace {
 
-std::vector<std::uint8_t> bytes_of(std::initializer_list<pioneer::Packet> packets) {
-  std::vector<std::uint8_t> out;
-  for (const auto& p : packets) {
-    const auto f = pioneer::frame(p);
-    out.insert(out.end(), f.begin(), f.end());
-  }
-  return out;
-}
+using tino::test::bytes_of;
 
 struct OpenServer {
   explicit OpenServer(std::string subclass = "pion1m")

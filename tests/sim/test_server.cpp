@@ -9,6 +9,7 @@
 
 #include "map/map.hpp"
 #include "pioneer/command.hpp"
+#include "framed_bytes.hpp"
 #include "sim/protocol_session.hpp"
 #include "sim/recorder.hpp"
 
@@ -16,14 +17,7 @@ using namespace tino;
 using namespace tino::sim;
 
 namespace {
-std::vector<std::uint8_t> bytes_of(std::initializer_list<pioneer::Packet> packets) {
-  std::vector<std::uint8_t> out;
-  for (const auto& p : packets) {
-    const auto f = pioneer::frame(p);
-    out.insert(out.end(), f.begin(), f.end());
-  }
-  return out;
-}
+using tino::test::bytes_of;
 SimulationOptions named(std::string name) {
   SimulationOptions o;
   o.robot_name = std::move(name);
