@@ -176,8 +176,8 @@ int run(const Options& options) {
   }
   const bool bound = bindings::check_kb_bindings(compilation.ast(), {options.vocabularies, options.map_path},
                                                  compilation.sources(), compilation.diagnostics());
-  if (!bound) return finish(compilation);
-  if (!compilation.elaborate() || !compilation.reason()) return finish(compilation);
+  // Elaborated even when a binding is wrong, so that one run reports both kinds of error.
+  if (!compilation.elaborate() || !bound || !compilation.reason()) return finish(compilation);
   std::optional<kb::Expr> init = compilation.model().init;
   if (!options.init.empty()) {
     init = compilation.resolve_expression("<command line>", options.init);
