@@ -128,34 +128,82 @@ Tick AvoidObstacles::step() {
 
 // --- SenseDoor --------------------------------------------------------------
 
-SenseDoor::SenseDoor(const Lps& lps, FuzzyBlender& blender, const BehaviorTuning& tuning, const map::Door& door)
-    : lps_(lps), blender_(blender), tuning_(tuning), door_(door) {}
+// Why sense from the door's axis, a metre away: the echo a sonar returns is
+// the nearest of its beam's, so a beam wider than the gap where it reaches it
+// meets a jamb and reads an open door as closed. From a room's centre (2.5 m
+// from the office's doors) a 25-degree beam is 1.1 m wide at the gap, the gap
+// 0.9 m; at a metre it is 0.4 m wide, with room for a few degrees of aim.
+SenseDoor::SenseDoor(const Lps& lps, FuzzyBlender& blender, const BehaviorTuning& tuning, const DoorPassage& passage)
+    : MotionBehavior(lps, blender, tuning, 0), passage_(passage), point_(reading_point()) {
+  if (point_) budget_cycles_ += static_cast<int>(lps.distance_to(*point_) / 15);
+  positioned_ = point_ && within_window(lps.pose().point(), *point_);
+}
+
+std::optional<map::Point> SenseDoor::reading_point() const {
+  const std::string place = lps_.map().place_at(lps_.pose().point());
+  if (place == passage_.door->joins[0]) return passage_.outside;
+  if (place == passage_.door->joins[1]) return passage_.inside;
+  return std::nullopt;
+}
+
+bool SenseDoor::within_window(map::Point robot, map::Point point) const {
+  const map::Point off{robot.x - point.x, robot.y - point.y};
+  const double along = off.x * passage_.normal.x + off.y * passage_.normal.y;
+  const double across = off.x * passage_.normal.y - off.y * passage_.normal.x;
+  return std::abs(along) <= tuning_.sense_window_along_mm && std::abs(across) <= tuning_.sense_window_across_mm;
+}
+
+double SenseDoor::aim_error(const SonarEcho& sonar) const {
+  const map::Point sensor = lps_.to_map(sonar.sensor);
+  const map::Point gap = passage_.gap_mid;
+  return normalise_angle(std::atan2(gap.y - sensor.y, gap.x - sensor.x) - (lps_.pose().th_rad + sonar.heading_rad));
+}
+
+const SonarEcho* SenseDoor::aiming_sonar() const {
+  const auto& sonars = lps_.sonars();
+  const auto best = std::min_element(sonars.begin(), sonars.end(), [this](const SonarEcho& a, const SonarEcho& b) {
+    return std::abs(aim_error(a)) < std::abs(aim_error(b));
+  });
+  return best == sonars.end() ? nullptr : &*best;
+}
 
 Tick SenseDoor::step() {
-  ++steps_;
-  const map::Point gap = door_.gap.midpoint();
-  const double away = lps_.distance_to(gap);
-  if (away > tuning_.sense_max_distance_mm)
-    return failed(fmt::format("{} is {:.0f} mm away: too far to sense", door_.name, away));
-  if (steps_ > 150) return failed(fmt::format("no steady sonar reading of {} after 15 s", door_.name));
-  const SonarEcho* sonar = lps_.sonar_toward(lps_.bearing_to(gap), 12 * kDeg);
-  if (!sonar) {
+  const auto& door = *passage_.door;
+  if (auto stop = give_up(fmt::format("sensing {}", door.name))) return *stop;
+  if (!point_) {
+    const std::string place = lps_.map().place_at(lps_.pose().point());
+    return failed(fmt::format("{} joins {} and {}, and the robot is in {}", door.name, door.joins[0], door.joins[1],
+                              place.empty() ? "neither" : place));
+  }
+  const Pose& pose = lps_.pose();
+  if (!positioned_) {
+    if (lps_.distance_to(*point_) >= tuning_.reached_mm) {
+      blender_.want_goal(*point_);
+      blender_.want_avoid();
+      return {};
+    }
+    positioned_ = true;
+  }
+  const SonarEcho* sonar = aiming_sonar();
+  if (!sonar) return failed(fmt::format("sensing {}: the robot reports no sonars", door.name));
+  if (const double error = aim_error(*sonar); std::abs(error) > tuning_.sense_aim_rad) {
     readings_.clear();
-    blender_.want_face(gap);
+    const double wanted = pose.th_rad + error;
+    blender_.want_face({pose.x_mm + 1000 * std::cos(wanted), pose.y_mm + 1000 * std::sin(wanted)});
     return {};
   }
-  // Read only when standing still and once per new SIP.
-  if (std::abs(lps_.vel_mm_s()) > 30 || lps_.cycle() == last_cycle_) return {};
+  // Read only standing still, and each ping once (a Pioneer 1 fires its sonars in turn).
+  if (std::abs(lps_.vel_mm_s()) > 30 || !sonar->fresh || lps_.cycle() == last_cycle_) return {};
   last_cycle_ = lps_.cycle();
-  readings_.push_back(sonar->range_mm);
+  readings_.push_back(sonar->echo ? sonar->range_mm : lps_.params().max_sonar_range_mm);
   if (static_cast<int>(readings_.size()) < tuning_.sense_samples) return {};
 
   auto sorted = readings_;
   std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
   const double median = sorted[sorted.size() / 2];
-  const double to_gap = std::hypot(gap.x - lps_.to_map(sonar->sensor).x, gap.y - lps_.to_map(sonar->sensor).y);
-  Tick tick{Progress::succeeded, median > to_gap + tuning_.sense_open_margin_mm, {}};
-  return tick;
+  const map::Point sensor = lps_.to_map(sonar->sensor);
+  const double to_gap = std::hypot(passage_.gap_mid.x - sensor.x, passage_.gap_mid.y - sensor.y);
+  return {Progress::succeeded, median > to_gap + tuning_.sense_open_margin_mm, {}};
 }
 
 }  // namespace tino::behaviors

@@ -30,7 +30,13 @@ struct BehaviorTuning {
   int closed_door_cycles = 5;     // readings in a row that see the gap blocked
   int sense_samples = 5;          // sonar readings voted on by SenseDoor
   double sense_open_margin_mm = 500;  // farther than the gap by this: it is open
-  double sense_max_distance_mm = 2500;
+  // SenseDoor reads from the door's axis, this far from the gap (on a
+  // corridor's side: its centre line), where a 25-degree sonar beam still
+  // passes through a 0.9 m gap without meeting its jambs.
+  double sense_standoff_mm = 1000;
+  double sense_window_along_mm = 300;   // already this close to that point along the axis,
+  double sense_window_across_mm = 150;  // and to the axis: it reads where it is
+  double sense_aim_rad = 0.07;          // 4 degrees: the sonar's axis this close to the gap's middle
 };
 
 // Shared by the motion behaviors: stall and time limits.
@@ -98,22 +104,34 @@ class AvoidObstacles final : public executor::RunningBehavior {
   FuzzyBlender& blender_;
 };
 
-// SenseDoor(door): is the door open? Turns (if needed) until a sonar points at
-// the gap's middle, stands still, and votes over a few readings: open when the
-// echo comes from well beyond the gap.
-class SenseDoor final : public executor::RunningBehavior {
+// SenseDoor(door): is the door open? From either place the door joins: goes
+// to the point on the door's axis `sense_standoff_mm` from the gap on its own
+// side (unless it is there already), turns until the sonar nearest to it
+// points at the gap's middle, stands still, and votes over a few readings:
+// open when the echo comes from well beyond the gap. Fails when the robot is
+// in neither of the door's places.
+class SenseDoor final : public MotionBehavior {
  public:
-  SenseDoor(const Lps& lps, FuzzyBlender& blender, const BehaviorTuning& tuning, const map::Door& door);
+  // `passage` is the door's, `sense_standoff_mm` deep on either side.
+  SenseDoor(const Lps& lps, FuzzyBlender& blender, const BehaviorTuning& tuning, const DoorPassage& passage);
   executor::Tick step() override;
 
  private:
-  const Lps& lps_;
-  FuzzyBlender& blender_;
-  const BehaviorTuning& tuning_;
-  const map::Door& door_;
+  // The reading point on the robot's side, or nothing when the robot is in
+  // neither of the door's places.
+  std::optional<map::Point> reading_point() const;
+  bool within_window(map::Point robot, map::Point point) const;
+  // How far `sonar` must turn to point at the gap's middle (signed, radians).
+  double aim_error(const SonarEcho& sonar) const;
+  // The transducer the least turn points at the gap (none when the robot
+  // reports no sonars).
+  const SonarEcho* aiming_sonar() const;
+
+  DoorPassage passage_;
+  std::optional<map::Point> point_;
+  bool positioned_ = false;
   std::vector<double> readings_;
   std::uint64_t last_cycle_ = 0;
-  int steps_ = 0;
 };
 
 }  // namespace tino::behaviors

@@ -28,7 +28,8 @@ std::unique_ptr<executor::RunningBehavior> pass_door(const BehaviorContext& c, c
 }
 
 std::unique_ptr<executor::RunningBehavior> sense_door(const BehaviorContext& c, const Arguments& a) {
-  return std::make_unique<SenseDoor>(c.lps, c.blender, c.tuning, door_named(c.map(), a[0].name));
+  const DoorPassage passage = door_passage(c.map(), door_named(c.map(), a[0].name), c.tuning.sense_standoff_mm);
+  return std::make_unique<SenseDoor>(c.lps, c.blender, c.tuning, passage);
 }
 
 }  // namespace
@@ -58,7 +59,9 @@ void register_standard_behaviors(Vocabulary& vocabulary) {
                  [](const BehaviorContext& c, const Arguments&) { return std::make_unique<PickUp>(c.lps, c.gripper); });
   vocabulary.add({"PutDown", {}, false, "put the package the robot holds down in its room"},
                  [](const BehaviorContext& c, const Arguments&) { return std::make_unique<PutDown>(c.lps, c.gripper); });
-  vocabulary.add({"SenseDoor", {door}, true, "close to the door, tell whether it is open (sonar)"}, sense_door);
+  vocabulary.add({"SenseDoor", {door}, true,
+                  "from the door's corridor or room: in front of the door, tell whether it is open (sonar)"},
+                 sense_door);
   vocabulary.add({"SenseOpenDoor", {door}, true, "the same as SenseDoor, under the thesis's name"}, sense_door);
 }
 
