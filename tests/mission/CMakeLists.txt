@@ -7,9 +7,11 @@ tino_add_test(tino_behaviors_tests
   LIBS tino_robot_runtime tino_sim_core tino_office_activities nlohmann_json::nlohmann_json
   LABELS behaviors)
 
+# The thesis's missions over the link (mission.hpp): office Room12 and
+# Room13, PATROL and LIGHTS_PATROL (examples/patrol), the mail delivery.
 tino_add_test(tino_mission_tests
-  SOURCES main.cpp test_mission.cpp
-  LIBS tino_robot_runtime tino_sim_core tino_office_activities
+  SOURCES main.cpp mission.cpp test_mission.cpp test_room13.cpp test_surveillance.cpp test_mail.cpp
+  LIBS tino_robot_runtime tino_sim_core tino_office_activities tino_mail_activities tino_patrol fmt::fmt
   LABELS mission)
 # Each case runs a few to twenty seconds (more under ASan): a generous limit,
 # set on the cases doctest_discover_tests found (their list is defined by the
