@@ -134,15 +134,17 @@ Tick AvoidObstacles::step() {
 // from the office's doors) a 25-degree beam is 1.1 m wide at the gap, the gap
 // 0.9 m; at a metre it is 0.4 m wide, with room for a few degrees of aim.
 SenseDoor::SenseDoor(const Lps& lps, FuzzyBlender& blender, const BehaviorTuning& tuning, const DoorPassage& passage)
-    : MotionBehavior(lps, blender, tuning, 0), passage_(passage), point_(reading_point()) {
-  if (point_) budget_cycles_ += static_cast<int>(lps.distance_to(*point_) / 15);
-  positioned_ = point_ && within_window(lps.pose().point(), *point_);
-}
+    : SenseDoor(lps, blender, tuning, passage, reading_point(lps, passage)) {}
 
-std::optional<map::Point> SenseDoor::reading_point() const {
-  const std::string place = lps_.map().place_at(lps_.pose().point());
-  if (place == passage_.door->joins[0]) return passage_.outside;
-  if (place == passage_.door->joins[1]) return passage_.inside;
+SenseDoor::SenseDoor(const Lps& lps, FuzzyBlender& blender, const BehaviorTuning& tuning, const DoorPassage& passage,
+                     std::optional<map::Point> point)
+    : MotionBehavior(lps, blender, tuning, point ? lps.distance_to(*point) : 0), passage_(passage), point_(point),
+      positioned_(point && within_window(lps.pose().point(), *point)) {}
+
+std::optional<map::Point> SenseDoor::reading_point(const Lps& lps, const DoorPassage& passage) {
+  const std::string place = lps.map().place_at(lps.pose().point());
+  if (place == passage.door->joins[0]) return passage.outside;
+  if (place == passage.door->joins[1]) return passage.inside;
   return std::nullopt;
 }
 

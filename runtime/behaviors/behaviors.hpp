@@ -117,9 +117,11 @@ class SenseDoor final : public MotionBehavior {
   executor::Tick step() override;
 
  private:
+  SenseDoor(const Lps& lps, FuzzyBlender& blender, const BehaviorTuning& tuning, const DoorPassage& passage,
+            std::optional<map::Point> point);
   // The reading point on the robot's side, or nothing when the robot is in
   // neither of the door's places.
-  std::optional<map::Point> reading_point() const;
+  static std::optional<map::Point> reading_point(const Lps& lps, const DoorPassage& passage);
   bool within_window(map::Point robot, map::Point point) const;
   // How far `sonar` must turn to point at the gap's middle (signed, radians).
   double aim_error(const SonarEcho& sonar) const;
