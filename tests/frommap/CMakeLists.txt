@@ -6,3 +6,32 @@ tino_add_test(test_frommap
   LABELS frommap)
 add_dependencies(test_frommap tinoc)
 target_compile_definitions(test_frommap PRIVATE TINOC_PATH="$<TARGET_FILE:tinoc>")
+
+# A robot built from a generated building of 100 rooms, the way a user builds
+# one: the map written by tino_ring_map, its KB by `tinoc --from-map`, the
+# plan and activities by tino_add_activities, the program by tino_add_robot;
+# the test runs that program against tino-sim on the same map (label mission).
+set(ring_map ${CMAKE_CURRENT_BINARY_DIR}/ring100.map)
+set(ring_kb ${CMAKE_CURRENT_BINARY_DIR}/ring100.kb)
+add_custom_command(
+  OUTPUT ${ring_map}
+  COMMAND tino_ring_map 100 -o ${ring_map}
+  DEPENDS tino_ring_map
+  COMMENT "The map of a ring building of 100 rooms"
+  VERBATIM)
+add_custom_command(
+  OUTPUT ${ring_kb}
+  COMMAND tinoc --from-map ${ring_map} -o ${ring_kb}
+  DEPENDS tinoc ${ring_map}
+  COMMENT "tinoc --from-map: the KB of the 100-room ring"
+  VERBATIM)
+tino_add_activities(ring100_activities KB ${ring_kb} TASKS Corridor28:Room100 WEAK OPTIONS --map ${ring_map})
+tino_add_robot(ring100-robot ACTIVITIES ring100_activities DEFAULT_MAP ${ring_map})
+
+tino_add_test(test_frommap_robot
+  SOURCES test_ring_robot.cpp main.cpp
+  LIBS ring100_activities tino_robot_runtime tino_sim_core fmt::fmt
+  LABELS mission frommap)
+add_dependencies(test_frommap_robot ring100-robot)
+target_compile_definitions(test_frommap_robot PRIVATE
+  RING_MAP="${ring_map}" RING_ROBOT="$<TARGET_FILE:ring100-robot>")
