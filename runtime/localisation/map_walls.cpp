@@ -44,11 +44,16 @@ WallMap::WallMap(const map::Map& map) {
     if (id == static_cast<int>(distinct.size())) distinct.push_back(line);
     walls_.push_back({segment, line, id, door});
   }
+  std::vector<map::Segment> segments_only;
+  segments_only.reserve(walls_.size());
+  for (const MapWall& wall : walls_) segments_only.push_back(wall.segment);
+  grid_ = map::SegmentGrid(segments_only);
 }
 
 std::vector<const MapWall*> WallMap::near(map::Point p, double radius_mm) const {
   std::vector<const MapWall*> found;
-  for (const auto& wall : walls_) {
+  for (const std::uint32_t i : grid_.candidates(map::box_around(p, p, radius_mm))) {
+    const MapWall& wall = walls_[i];
     const map::Point nearest = behaviors::project(p, wall.segment);
     if (std::hypot(nearest.x - p.x, nearest.y - p.y) <= radius_mm) found.push_back(&wall);
   }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "map/map.hpp"
+#include "map/segment_grid.hpp"
 
 namespace tino::localisation {
 
@@ -32,11 +33,12 @@ class WallMap {
   explicit WallMap(const map::Map& map);
 
   const std::vector<MapWall>& walls() const { return walls_; }
-  // The walls with a point within `radius_mm` of `p`.
+  // The walls with a point within `radius_mm` of `p`, in the order of walls().
   std::vector<const MapWall*> near(map::Point p, double radius_mm) const;
 
  private:
   std::vector<MapWall> walls_;
+  map::SegmentGrid grid_;  // walls_' segments: near() looks at those around p only
 };
 
 }  // namespace tino::localisation

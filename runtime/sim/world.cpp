@@ -115,12 +115,15 @@ void World::rebuild() {
     const Point a = o.min, b{o.max.x, o.min.y}, c = o.max, e{o.min.x, o.max.y};
     walls_.insert(walls_.end(), {{a, b}, {b, c}, {c, e}, {e, a}});
   }
+  grid_ = map::SegmentGrid(walls_);
 }
 
 std::optional<RayHit> World::cast_ray(Point o, double heading, double max_range) const {
   const double rx = std::cos(heading), ry = std::sin(heading);
   std::optional<RayHit> best;
-  for (const auto& s : walls_) {
+  // Only the walls near the ray's path; in the walls' order, as a scan of them all would be.
+  for (const std::uint32_t i : grid_.candidates(map::box_around(o, {o.x + max_range * rx, o.y + max_range * ry}))) {
+    const Segment& s = walls_[i];
     const double sx = s.b.x - s.a.x, sy = s.b.y - s.a.y;
     const double denom = rx * sy - ry * sx;
     if (std::abs(denom) < 1e-12) continue;  // parallel
@@ -138,9 +141,17 @@ std::optional<RayHit> World::cast_ray(Point o, double heading, double max_range)
 }
 
 double World::clearance(Point p) const {
+  // The walls in a box around p, the box doubled until the nearest of them
+  // lies within it: a wall nearer than the box's half-width meets the box.
   double best = std::numeric_limits<double>::infinity();
-  for (const auto& s : walls_) best = std::min(best, distance_to_segment(p, s));
-  return best;
+  const map::Box& bounds = grid_.bounds();
+  for (double reach = 500;; reach *= 2) {
+    for (const std::uint32_t i : grid_.candidates(map::box_around(p, p, reach)))
+      best = std::min(best, distance_to_segment(p, walls_[i]));
+    const bool covers_all = p.x - reach <= bounds.min.x && p.x + reach >= bounds.max.x &&
+                            p.y - reach <= bounds.min.y && p.y + reach >= bounds.max.y;
+    if (best <= reach || covers_all || reach > 1e12) return best;  // the limit ends it for a NaN point
+  }
 }
 
 }  // namespace tino::sim

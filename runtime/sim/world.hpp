@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "map/map.hpp"
+#include "map/segment_grid.hpp"
 
 namespace tino::sim {
 
@@ -74,6 +75,7 @@ class World {
   std::map<std::string, std::optional<Point>, std::less<>> packages_;
   std::vector<Obstacle> obstacles_;
   std::vector<Segment> walls_;
+  map::SegmentGrid grid_;  // walls_, for the queries above
 };
 
 double distance_to_segment(Point p, const Segment& s);

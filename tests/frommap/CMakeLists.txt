@@ -28,9 +28,15 @@ add_custom_command(
 tino_add_activities(ring100_activities KB ${ring_kb} TASKS Corridor28:Room100 WEAK OPTIONS --map ${ring_map})
 tino_add_robot(ring100-robot ACTIVITIES ring100_activities DEFAULT_MAP ${ring_map})
 
+# The ring's plan in lock-step with the simulator, its cycles timed (the
+# cost test and benchmarks/maps).
+add_library(tino_ring_lockstep STATIC ring_lockstep.cpp)
+target_include_directories(tino_ring_lockstep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
+target_link_libraries(tino_ring_lockstep PUBLIC ring100_activities tino_robot_runtime tino_sim_core)
+
 tino_add_test(test_frommap_robot
-  SOURCES test_ring_robot.cpp main.cpp
-  LIBS ring100_activities tino_robot_runtime tino_sim_core fmt::fmt
+  SOURCES test_ring_robot.cpp test_big_maps.cpp main.cpp
+  LIBS tino_ring_lockstep tino_bench_generator fmt::fmt
   LABELS mission frommap)
 add_dependencies(test_frommap_robot ring100-robot)
 target_compile_definitions(test_frommap_robot PRIVATE

@@ -9,13 +9,14 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <chrono>
 #include <fstream>
 #include <sstream>
 
 #include "activity/scripted_executor.hpp"
-#include "mission/lockstep.hpp"
 #include "ring100_activities.hpp"
+#include "ring_lockstep.hpp"
 #include "sim/sim_server.hpp"
 #include "support/run_command.hpp"
 
@@ -29,10 +30,10 @@ namespace {
 // corridor and the bottom row to its second. (From Corridor1, 34 segments,
 // the localiser's estimate along the row drifts by 2 % of the distance:
 // docs/from-map.md.)
-constexpr sim::Pose2 kStart{139500, 13000, 0};  // the middle of Corridor28
+constexpr sim::Pose2 kStart = test::kRingStart;
 constexpr const char* kActivity = "COND_PLAN_FOR_Room100";
 constexpr const char* kGoalRoom = "Room100";
-constexpr double kSpeed = 20;
+constexpr double kSpeed = 15;  // as the mission tests run: at 20 a loaded machine starves the robot program of SIPs
 
 const map::Map& ring_map() {
   static const map::Map map = map::load_map(RING_MAP);
@@ -137,9 +138,10 @@ void check_world(const DoorWorld& world) {
 TEST_CASE("ring100-robot: the far room's first door open - in through Door101") { check_world({"ring100-door101.svg", {}}); }
 
 TEST_CASE("ring100-robot: Door101 and every other door passed closed - round the ring and in through Door100") {
-  std::vector<std::string> closed = doors_passed();
-  REQUIRE(closed.size() >= 3);
-  closed.erase(std::remove_if(closed.begin(), closed.end(), [](const std::string& d) { return d.back() % 2; }), closed.end());
+  const std::vector<std::string> passed = doors_passed();
+  REQUIRE(passed.size() >= 4);
+  std::vector<std::string> closed;
+  for (std::size_t i = 0; i < passed.size(); i += 2) closed.push_back(passed[i]);
   closed.push_back("Door101");
   check_world({"ring100-door100.svg", closed});
 }
