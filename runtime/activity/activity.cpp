@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "activity/board.hpp"
+
 namespace tino::activity {
 
 std::string_view to_string(Outcome outcome) {
@@ -13,6 +15,7 @@ std::string_view to_string(Outcome outcome) {
     case Outcome::failed: return "failed";
     case Outcome::timed_out: return "timed out";
     case Outcome::stopped: return "stopped";
+    case Outcome::interrupted: return "interrupted";
   }
   return "unknown";
 }
@@ -37,11 +40,23 @@ Activity::~Activity() {
   if (handle_) handle_.destroy();
 }
 
+Activity&& Activity::named(std::string_view name) && {
+  if (!handle_) throw std::logic_error("named() on an empty (moved-from) activity");
+  if (handle_.promise().executor) throw std::logic_error("an activity is named before it starts");
+  handle_.promise().name = std::string{name};
+  return std::move(*this);
+}
+
 void Activity::begin(Executor& executor) {
   if (!handle_) throw std::logic_error("begin() on an empty (moved-from) activity");
   if (handle_.promise().executor) throw std::logic_error("an activity can be begun only once");
-  handle_.promise().executor = &executor;
+  detail::attach(handle_.promise(), executor);
+  if (handle_.promise().state != State::running) return;  // interrupted before it could begin
   handle_.resume();
+}
+
+Activity::promise_type::~promise_type() {
+  if (board) board->leave(*this);
 }
 
 Activity::State Activity::state() const {
@@ -54,6 +69,7 @@ Outcome Activity::outcome() const {
     case State::succeeded: return Outcome::succeeded;
     case State::failed:
     case State::error: return Outcome::failed;
+    case State::interrupted: return Outcome::interrupted;
   }
   return Outcome::failed;
 }
@@ -68,7 +84,10 @@ namespace detail {
 
 std::coroutine_handle<> after_end(Activity::promise_type& ended) noexcept {
   Activity::promise_type* activity = &ended;
-  while (activity->state == Activity::State::failed && activity->fails_parent && activity->parent) {
+  auto fails_with = [](const Activity::promise_type& a) {
+    return a.state == Activity::State::failed || a.state == Activity::State::interrupted;
+  };
+  while (fails_with(*activity) && activity->fails_parent && activity->parent) {
     activity->parent->state = Activity::State::failed;
     activity = activity->parent;
   }
@@ -82,6 +101,33 @@ Executor& executor_of(Activity::Handle activity) {
   return *activity.promise().executor;
 }
 
+void attach(Activity::promise_type& activity, Executor& executor) {
+  if (!activity.name.empty()) executor.board().enter(activity);  // throws before anything is set
+  activity.executor = &executor;
+}
+
+Activity::promise_type* interrupted_around(Activity::promise_type& activity) noexcept {
+  Activity::promise_type* outermost = nullptr;
+  for (auto* a = &activity; a; a = a->parent)
+    if (a->state == Activity::State::interrupted) outermost = a;
+  return outermost;
+}
+
+Standing standing_of(const Activity::promise_type& activity) noexcept {
+  bool held = false;
+  for (auto* a = &activity; a; a = a->parent) {
+    if (a->state == Activity::State::interrupted) return Standing::dropped;
+    held = held || a->suspended;
+  }
+  return held ? Standing::held : Standing::active;
+}
+
+bool runs_inside(const Activity::promise_type& inner, const Activity::promise_type& outer) noexcept {
+  for (auto* a = &inner; a; a = a->parent)
+    if (a == &outer) return true;
+  return false;
+}
+
 }  // namespace detail
 
 std::coroutine_handle<> FailAwaiter::await_suspend(Activity::Handle self) noexcept {
@@ -91,41 +137,44 @@ std::coroutine_handle<> FailAwaiter::await_suspend(Activity::Handle self) noexce
 
 // --- behaviors --------------------------------------------------------------
 
-BehaviorCall::BehaviorCall(BehaviorRequest request, bool fails_activity)
-    : request_(std::move(request)), fails_activity_(fails_activity) {}
-
-BehaviorCall::BehaviorCall(BehaviorCall&& other) noexcept
-    : request_(std::move(other.request_)), fails_activity_(other.fails_activity_) {
-  // Awaiters are moved only before they are awaited (or_fail()), never while pending.
-}
-
-BehaviorCall::~BehaviorCall() {
+PendingCall::~PendingCall() {
   if (pending_) executor_->cancel(id_);
 }
 
-void BehaviorCall::await_suspend(Activity::Handle waiter) {
-  executor_ = &detail::executor_of(waiter);
+void PendingCall::submitted(Activity::Handle waiter, Executor& executor, RequestId id) {
   waiter_ = waiter;
-  id_ = executor_->submit(request_, this);
+  executor_ = &executor;
+  id_ = id;
   pending_ = true;
 }
 
-void BehaviorCall::finish(BehaviorResult result) {
+Standing PendingCall::standing() const noexcept { return detail::standing_of(waiter_.promise()); }
+
+void PendingCall::finish(BehaviorResult result) {
   pending_ = false;
   result_ = std::move(result);
+  // This awaiter may be destroyed (with the frame) during resume(): touch nothing after it.
+  if (auto* interrupted = detail::interrupted_around(waiter_.promise())) {
+    detail::after_end(*interrupted).resume();
+    return;
+  }
   if (!result_.error && fails_activity_ && !succeeded(result_.outcome)) {
     auto& activity = waiter_.promise();
     activity.state = Activity::State::failed;
-    // This awaiter may be destroyed (with the frame) during resume(): touch nothing after it.
     detail::after_end(activity).resume();
     return;
   }
   waiter_.resume();
 }
 
-const BehaviorResult& BehaviorCall::result() const {
+const BehaviorResult& PendingCall::result() const {
   if (result_.error) std::rethrow_exception(result_.error);
   return result_;
+}
+
+void BehaviorCall::await_suspend(Activity::Handle waiter) {
+  auto& executor = detail::executor_of(waiter);
+  submitted(waiter, executor, executor.submit(request_, this));
 }
 
 bool NoblockBehavior::await_suspend(Activity::Handle starter) {
@@ -145,6 +194,7 @@ BehaviorRequest request_for(const Action& action) {
   request.action = action.name;
   request.behavior = action.behavior;
   request.cost = action.cost;
+  request.timeout = action.timeout;
   return request;
 }
 template <class What>
@@ -186,7 +236,7 @@ std::coroutine_handle<> StartActivity::await_suspend(Activity::Handle parent) {
   if (!child) throw std::logic_error("start() of an empty (moved-from) activity");
   if (child.promise().executor) throw std::logic_error("an activity can be started only once");
   auto& promise = child.promise();
-  promise.executor = &detail::executor_of(parent);
+  detail::attach(promise, detail::executor_of(parent));
   promise.continuation = parent;
   promise.parent = &parent.promise();
   promise.fails_parent = fails_parent_;

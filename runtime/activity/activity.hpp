@@ -16,6 +16,9 @@
 //   co_await start(act())        run another activity to its end, yield its Outcome
 //   co_await start(act)          the same, Colbert's `start act;`
 //   co_await fail()              end this activity in failure
+//   PATROL(3).named("patrol")    put it on the executor's board under that name, for
+//                                waitfor, signals, suspend, resume, interrupt and its
+//                                state (activity/control.hpp, activity/board.hpp)
 //
 // An Activity owns its coroutine frame (RAII); destroying an unfinished one
 // destroys the activities it waits for and cancels their pending behaviors
@@ -24,8 +27,10 @@
 
 #include <coroutine>
 #include <exception>
+#include <string>
 #include <string_view>
 #include <type_traits>
+#include <vector>
 
 #include "activity/behavior.hpp"
 #include "activity/executor.hpp"
@@ -37,7 +42,7 @@ class Activity {
   struct promise_type;
   using Handle = std::coroutine_handle<promise_type>;
 
-  enum class State { running, succeeded, failed, error };
+  enum class State { running, succeeded, failed, error, interrupted };
 
   Activity(Activity&& other) noexcept;
   Activity& operator=(Activity&& other) noexcept;
@@ -45,13 +50,17 @@ class Activity {
   Activity& operator=(const Activity&) = delete;
   ~Activity();
 
+  // Gives the activity a name on its executor's board (before it starts):
+  // `co_await start(PATROL(3).named("patrol"), noblock);`
+  Activity&& named(std::string_view name) &&;
+
   // For executors: run the activity up to its first suspension; from then on
   // it is resumed only by the completions of its requests.
   void begin(Executor& executor);
 
   State state() const;
   bool finished() const { return state() != State::running; }
-  // succeeded, failed (also after an exception), or stopped while running.
+  // succeeded, failed (also after an exception), interrupted, or stopped while running.
   Outcome outcome() const;
   // The exception that ended the activity, if any.
   std::exception_ptr error() const;
@@ -72,6 +81,15 @@ struct Activity::promise_type {
   std::coroutine_handle<> continuation;   // the activity waiting for this one, if any
   promise_type* parent = nullptr;         // its promise
   bool fails_parent = false;              // started with .or_fail()
+  std::string name;                       // on the executor's board when not empty
+  Board* board = nullptr;                 // not owned: where it was entered, if named
+  bool suspended = false;                 // by suspend(name): what it waits for is held
+  std::vector<std::string> signals;       // sent to it, not yet taken by wait_signal
+
+  promise_type() = default;
+  promise_type(const promise_type&) = delete;
+  promise_type& operator=(const promise_type&) = delete;
+  ~promise_type();
 
   Activity get_return_object() noexcept { return Activity{Handle::from_promise(*this)}; }
   std::suspend_always initial_suspend() noexcept { return {}; }
@@ -90,31 +108,43 @@ struct Activity::promise_type {
 
 namespace detail {
 // Where control goes once the activity of `ended` has ended: its waiting
-// parent, or (when a failure propagates through .or_fail()) the first
-// ancestor's parent that does not fail with it; nowhere for a top activity.
+// parent, or (when a failure or an interruption propagates through
+// .or_fail()) the first ancestor's parent that does not fail with it;
+// nowhere for a top activity.
 std::coroutine_handle<> after_end(Activity::promise_type& ended) noexcept;
 Executor& executor_of(Activity::Handle activity);
+// Gives a starting activity its executor and enters it on the board if named.
+void attach(Activity::promise_type& activity, Executor& executor);
+// The outermost activity interrupted among `activity` and those it runs
+// inside (its parents, up to a top or noblock activity), or null.
+Activity::promise_type* interrupted_around(Activity::promise_type& activity) noexcept;
+// Standing of a request `activity` waits for (executor.hpp).
+Standing standing_of(const Activity::promise_type& activity) noexcept;
+// True when `inner` is `outer` or runs inside it.
+bool runs_inside(const Activity::promise_type& inner, const Activity::promise_type& outer) noexcept;
 }  // namespace detail
 
-// Shared by the behavior awaiters: submits the request when the activity
-// suspends, cancels it if the activity is destroyed while waiting.
-class BehaviorCall : public Completion {
+// An activity suspended on one executor request (a behavior or a watch):
+// cancels it if the activity is destroyed while waiting, reports the
+// activity's standing, and resumes it (or ends it) when the request finishes.
+class PendingCall : public Completion {
  public:
-  BehaviorCall(BehaviorCall&& other) noexcept;
-  BehaviorCall(const BehaviorCall&) = delete;
-  BehaviorCall& operator=(const BehaviorCall&) = delete;
-  BehaviorCall& operator=(BehaviorCall&&) = delete;
-  ~BehaviorCall();
+  PendingCall(const PendingCall&) = delete;
+  PendingCall& operator=(const PendingCall&) = delete;
+  PendingCall& operator=(PendingCall&&) = delete;
+  ~PendingCall();
 
-  bool await_ready() const noexcept { return false; }
-  void await_suspend(Activity::Handle waiter);
   void finish(BehaviorResult result) override;
+  Standing standing() const noexcept override;
 
  protected:
-  BehaviorCall(BehaviorRequest request, bool fails_activity);
+  explicit PendingCall(bool fails_activity) : fails_activity_(fails_activity) {}
+  // Awaiters are moved only before they are awaited (or_fail()), never while pending.
+  PendingCall(PendingCall&& other) noexcept : fails_activity_(other.fails_activity_) {}
+
+  void submitted(Activity::Handle waiter, Executor& executor, RequestId id);
   const BehaviorResult& result() const;  // rethrows the executor's error
 
-  BehaviorRequest request_;
   bool fails_activity_;
 
  private:
@@ -123,6 +153,21 @@ class BehaviorCall : public Completion {
   RequestId id_ = 0;
   bool pending_ = false;
   BehaviorResult result_;
+};
+
+// Shared by the behavior awaiters: submits the request when the activity suspends.
+class BehaviorCall : public PendingCall {
+ public:
+  BehaviorCall(BehaviorCall&& other) noexcept = default;
+
+  bool await_ready() const noexcept { return false; }
+  void await_suspend(Activity::Handle waiter);
+
+ protected:
+  BehaviorCall(BehaviorRequest request, bool fails_activity)
+      : PendingCall(fails_activity), request_(std::move(request)) {}
+
+  BehaviorRequest request_;
 };
 
 class RequiredBehavior : public BehaviorCall {

@@ -5,6 +5,7 @@
 // the planner's cost. Plain values: they are copied into requests and traces.
 
 #include <chrono>
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,13 +27,18 @@ struct Action {
   std::string name;  // "FollowC1ToD4"
   Behavior behavior{};
   double cost = 1;
+  // The KB's `timeout` binding option (`= EnterDoor(Door4) timeout 30 s`):
+  // every start of the action has this limit unless the start gives its own.
+  std::optional<std::chrono::milliseconds> timeout{};
 
   friend bool operator==(const Action&, const Action&) = default;
 };
 
 // How a behavior or an activity ended. `stopped`: it never ended by itself
-// (the executor ran out of its cycle budget or was shut down).
-enum class Outcome { succeeded, failed, timed_out, stopped };
+// (the executor ran out of its cycle budget or was shut down). `interrupted`:
+// another activity (or itself) ended it with interrupt(name), or it was part
+// of an activity that was interrupted.
+enum class Outcome { succeeded, failed, timed_out, stopped, interrupted };
 
 std::string_view to_string(Outcome outcome);
 

@@ -9,6 +9,7 @@
 
 #include <cstdint>
 #include <exception>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -17,6 +18,7 @@
 namespace tino::activity {
 
 class Activity;
+class Board;
 
 using RequestId = std::uint64_t;
 
@@ -35,12 +37,29 @@ struct BehaviorResult {
   std::exception_ptr error; // the executor could not run it: rethrown in the activity
 };
 
+// Colbert's `waitfor`: a condition the executor tests once per cycle, from
+// the cycle after it was submitted. It completes succeeded in the first cycle
+// the condition holds, timed_out when `timeout` (rounded up to whole cycles)
+// has passed first. The condition must not resume or start anything.
+struct Watch {
+  std::function<bool()> condition;
+  std::optional<std::chrono::milliseconds> timeout{};
+};
+
+// Where the activity waiting for a request stands, asked by the executor
+// every cycle: `held` while that activity (or one it runs inside) is
+// suspended: the behavior must not run and its timeout does not count;
+// `dropped` once one of them has been interrupted: the executor stops the
+// behavior and finishes the request with Outcome::interrupted.
+enum class Standing { active, held, dropped };
+
 // Implemented by the awaiter of a waiting activity. The executor calls
 // finish() exactly once, from its cycle, and must not touch the completion
 // afterwards (finishing may destroy it together with the activity's frame).
 class Completion {
  public:
   virtual void finish(BehaviorResult result) = 0;
+  virtual Standing standing() const noexcept { return Standing::active; }
 
  protected:
   ~Completion() = default;
@@ -62,6 +81,13 @@ class Executor {
   // An activity started with noblock: the executor owns it from now on and
   // starts it from its cycle.
   virtual void adopt(Activity activity) = 0;
+
+  // Colbert's `waitfor`: completes `completion` (never null) as Watch says.
+  // cancel() takes its id like a behavior's.
+  virtual RequestId watch(Watch watch, Completion* completion) = 0;
+
+  // The named activities this executor runs: their states and signals.
+  virtual Board& board() noexcept = 0;
 };
 
 }  // namespace tino::activity

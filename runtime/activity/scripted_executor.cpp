@@ -82,6 +82,7 @@ RunResult ScriptedExecutor::run(Activity activity) {
             "may be awaited in an activity)");
       }
       ++cycle_;
+      advance();
       complete_due();
       adopted_.begin_pending(*this);
       adopted_.reap(background_error_);
@@ -92,6 +93,7 @@ RunResult ScriptedExecutor::run(Activity activity) {
   }
   adopted_.clear();
   for (const auto& left : pending_) {  // noblock behaviors nobody waits for
+    if (left.trace_index == no_trace) continue;
     trace_[left.trace_index].outcome = Outcome::stopped;
     trace_[left.trace_index].ended = cycle_;
   }
@@ -116,10 +118,7 @@ RequestId ScriptedExecutor::submit(BehaviorRequest request, Completion* completi
   if (auto scripted = lookup(script_.durations, request)) duration = *scripted;
   pending.result.outcome = Outcome::succeeded;
   if (auto scripted = lookup(script_.outcomes, request)) pending.result.outcome = *scripted;
-  if (request.timeout && duration > cycles_for(*request.timeout)) {
-    duration = cycles_for(*request.timeout);
-    pending.result.outcome = Outcome::timed_out;
-  }
+  if (request.timeout) pending.limit = cycles_for(*request.timeout);
   if (request.proposition && pending.result.outcome == Outcome::succeeded) {
     auto value = script_.world.find(*request.proposition);
     if (value == script_.world.end()) {
@@ -131,7 +130,8 @@ RequestId ScriptedExecutor::submit(BehaviorRequest request, Completion* completi
       pending.result.sensed = value->second;
     }
   }
-  pending.due = cycle_ + duration;
+  pending.duration = duration;
+  pending.since = cycle_;
 
   pending.trace_index = trace_.size();
   trace_.push_back(TraceEntry::started_at(std::move(request), cycle_));
@@ -142,24 +142,84 @@ RequestId ScriptedExecutor::submit(BehaviorRequest request, Completion* completi
 void ScriptedExecutor::cancel(RequestId id) noexcept {
   auto found = std::find_if(pending_.begin(), pending_.end(), [id](const Pending& p) { return p.id == id; });
   if (found == pending_.end()) return;
-  trace_[found->trace_index].outcome = Outcome::stopped;
-  trace_[found->trace_index].ended = cycle_;
+  if (found->trace_index != no_trace) {
+    trace_[found->trace_index].outcome = Outcome::stopped;
+    trace_[found->trace_index].ended = cycle_;
+  }
   pending_.erase(found);
 }
 
 void ScriptedExecutor::adopt(Activity activity) { adopted_.adopt(std::move(activity)); }
 
+RequestId ScriptedExecutor::watch(Watch watch, Completion* completion) {
+  if (!completion || !watch.condition) throw std::logic_error("a watch needs a condition and a completion");
+  Pending pending;
+  pending.id = next_id_++;
+  pending.completion = completion;
+  pending.since = cycle_;
+  if (watch.timeout) pending.limit = cycles_for(*watch.timeout);
+  pending.watch = std::move(watch);
+  pending_.push_back(std::move(pending));
+  return pending_.back().id;
+}
+
+Standing ScriptedExecutor::standing(const Pending& pending) const noexcept {
+  return pending.completion ? pending.completion->standing() : Standing::active;
+}
+
+void ScriptedExecutor::advance() {
+  for (auto& pending : pending_) {
+    if (standing(pending) == Standing::held) {
+      pending.run = 0;  // held: on the robot the behavior is stopped, and made afresh when resumed
+      continue;
+    }
+    ++pending.run;
+    ++pending.ran;
+  }
+}
+
+bool ScriptedExecutor::ready(Pending& pending) {
+  switch (standing(pending)) {
+    case Standing::held: return false;
+    case Standing::dropped:
+      pending.result = {};
+      pending.result.outcome = Outcome::interrupted;
+      return true;
+    case Standing::active: break;
+  }
+  const bool out_of_time = pending.limit && pending.ran >= *pending.limit;
+  if (!pending.watch) {
+    if (pending.run >= pending.duration) return true;  // as the script says
+    if (!out_of_time) return false;
+    pending.result = {};
+    pending.result.outcome = Outcome::timed_out;
+    return true;
+  }
+  if (pending.since >= cycle_) return false;  // tested from the cycle after it was submitted
+  if (pending.watch->condition()) {
+    pending.result.outcome = Outcome::succeeded;
+    return true;
+  }
+  if (out_of_time) {
+    pending.result.outcome = Outcome::timed_out;
+    return true;
+  }
+  return false;
+}
+
 void ScriptedExecutor::complete_due() {
-  // Finishing one request may submit or cancel others: look again each time.
+  // Finishing one request may submit, cancel, suspend or interrupt others: look again each time.
   for (;;) {
-    auto due = std::find_if(pending_.begin(), pending_.end(), [this](const Pending& p) { return p.due <= cycle_; });
+    auto due = std::find_if(pending_.begin(), pending_.end(), [this](Pending& p) { return ready(p); });
     if (due == pending_.end()) return;
     Pending done = std::move(*due);
     pending_.erase(due);
-    auto& entry = trace_[done.trace_index];
-    entry.outcome = done.result.outcome;
-    entry.sensed = done.result.sensed;
-    entry.ended = cycle_;
+    if (done.trace_index != no_trace) {
+      auto& entry = trace_[done.trace_index];
+      entry.outcome = done.result.outcome;
+      entry.sensed = done.result.sensed;
+      entry.ended = cycle_;
+    }
     if (done.completion) done.completion->finish(std::move(done.result));
   }
 }

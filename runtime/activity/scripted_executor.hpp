@@ -3,7 +3,12 @@
 // sensing behavior reports the world's value of its proposition, every other
 // behavior succeeds (unless the script says otherwise) after a number of
 // 100 ms cycles (1 unless the script says otherwise). It records what was
-// started, in order, with how it ended and what it cost.
+// started, in order, with how it ended and what it cost. Watches (waitfor,
+// wait_signal), suspension and interruption follow the robot executor's
+// rules cycle for cycle: a behavior held by a suspension runs its whole
+// duration again once resumed (the robot makes it afresh), its timeout
+// counting only the cycles it ran; a dropped request ends in the completion
+// pass it is found in.
 
 #include <cstdint>
 #include <map>
@@ -13,6 +18,7 @@
 
 #include "activity/activity.hpp"
 #include "activity/adopted_activities.hpp"
+#include "activity/board.hpp"
 #include "activity/executor.hpp"
 
 namespace tino::activity {
@@ -76,18 +82,31 @@ class ScriptedExecutor final : public Executor {
   RequestId submit(BehaviorRequest request, Completion* completion) override;
   void cancel(RequestId id) noexcept override;
   void adopt(Activity activity) override;
+  RequestId watch(Watch watch, Completion* completion) override;
+  Board& board() noexcept override { return board_; }
 
  private:
+  static constexpr std::size_t no_trace = static_cast<std::size_t>(-1);
+
   struct Pending {
     RequestId id = 0;
     Completion* completion = nullptr;  // not owned; null for noblock
-    std::uint64_t due = 0;
+    std::uint64_t duration = 0;        // cycles one run of the behavior takes
+    std::uint64_t run = 0;             // cycles it has run since it was (re)started
+    std::uint64_t ran = 0;             // cycles it has run in all, against `limit`
+    std::optional<std::uint64_t> limit;  // its timeout in cycles
+    std::uint64_t since = 0;           // the cycle it was submitted in
     BehaviorResult result;
-    std::size_t trace_index = 0;
+    std::optional<Watch> watch;        // set for waitfor and wait_signal
+    std::size_t trace_index = no_trace;
   };
 
+  Standing standing(const Pending& pending) const noexcept;
+  void advance();
+  bool ready(Pending& pending);
   void complete_due();
 
+  Board board_;  // first: the activities' frames leave it when they are destroyed
   Script script_;
   std::uint64_t cycle_ = 0;
   RequestId next_id_ = 1;

@@ -60,10 +60,38 @@ bool RobotExecutor::step() {
   return main_.has_value();
 }
 
+activity::Standing RobotExecutor::standing(const Active& active) const noexcept {
+  return active.completion ? active.completion->standing() : activity::Standing::active;
+}
+
+// True while the request is held: its behavior stopped, its deadline moving on.
+bool RobotExecutor::hold(Active& active) {
+  if (standing(active) != activity::Standing::held) {
+    if (active.held && !active.ended) {
+      active.held = false;
+      try {
+        active.behavior = catalogue_.make(active.request);
+      } catch (...) {
+        active.ended = true;
+        active.result.outcome = Outcome::failed;
+        active.result.error = std::current_exception();
+      }
+    }
+    return false;
+  }
+  if (active.behavior && !active.ended) {
+    active.behavior->stop();
+    active.behavior.reset();
+    active.held = true;
+  }
+  if (active.deadline) ++*active.deadline;
+  return true;
+}
+
 void RobotExecutor::step_behaviors() {
   // Behaviors never call back into the executor: the vector is stable here.
   for (auto& active : active_) {
-    if (active.ended) continue;
+    if (active.ended || hold(active) || active.watch) continue;
     try {
       Tick tick = active.behavior->step();
       if (tick.progress != Progress::running) {
@@ -89,7 +117,34 @@ void RobotExecutor::step_behaviors() {
   }
 }
 
+// Whether the completion pass finishes `active` now.
+bool RobotExecutor::ready(Active& active) {
+  switch (standing(active)) {
+    case activity::Standing::held: return false;
+    case activity::Standing::dropped:
+      if (active.behavior && !active.ended) active.behavior->stop();
+      active.behavior.reset();
+      active.result = {};
+      active.result.outcome = Outcome::interrupted;
+      active.why = "interrupted";
+      return true;
+    case activity::Standing::active: break;
+  }
+  if (!active.watch || active.ended) return active.ended;
+  if (active.since >= cycle_) return false;  // tested from the cycle after it was submitted
+  if (active.watch->condition()) {
+    active.result.outcome = Outcome::succeeded;
+    return true;
+  }
+  if (active.deadline && cycle_ >= *active.deadline) {
+    active.result.outcome = Outcome::timed_out;
+    return true;
+  }
+  return false;
+}
+
 void RobotExecutor::close_entry(Active& active, Outcome outcome) {
+  if (active.trace_index == no_trace) return;
   auto& entry = trace_[active.trace_index];
   entry.outcome = outcome;
   entry.sensed = active.result.sensed;
@@ -101,7 +156,7 @@ void RobotExecutor::complete_ended() {
   // Finishing one request resumes its activity, which may submit or cancel
   // others (or be destroyed with its children): look again each time.
   for (;;) {
-    auto found = std::find_if(active_.begin(), active_.end(), [](const Active& a) { return a.ended; });
+    auto found = std::find_if(active_.begin(), active_.end(), [this](Active& a) { return ready(a); });
     if (found == active_.end()) return;
     Active done = std::move(*found);
     active_.erase(found);
@@ -143,6 +198,8 @@ activity::RequestId RobotExecutor::submit(activity::BehaviorRequest request, act
   Active active;
   active.id = next_id_++;
   active.completion = completion;
+  active.since = cycle_;
+  active.request = request;
   try {
     active.behavior = catalogue_.make(request);
     if (!active.behavior) throw std::logic_error("the behavior catalogue made nothing for " + describe(request.behavior));
@@ -173,6 +230,18 @@ void RobotExecutor::cancel(activity::RequestId id) noexcept {
 }
 
 void RobotExecutor::adopt(activity::Activity activity) { adopted_.adopt(std::move(activity)); }
+
+activity::RequestId RobotExecutor::watch(activity::Watch watch, activity::Completion* completion) {
+  if (!completion || !watch.condition) throw std::logic_error("a watch needs a condition and a completion");
+  Active active;
+  active.id = next_id_++;
+  active.completion = completion;
+  active.since = cycle_;
+  if (watch.timeout) active.deadline = cycle_ + cycles_for(*watch.timeout);
+  active.watch = std::move(watch);
+  active_.push_back(std::move(active));
+  return active_.back().id;
+}
 
 activity::RunResult RobotExecutor::run(activity::Activity activity, std::uint64_t max_cycles) {
   start(std::move(activity));

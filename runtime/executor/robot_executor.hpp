@@ -5,6 +5,13 @@
 // out) are completed, and only then the activities waiting for them resume.
 // Activities never run outside step(): the caller owns the clock (the robot's
 // SIPs, or a test calling step() in a loop without sleeping).
+//
+// Watches (waitfor, wait_signal) are tested in the completion pass, after the
+// behaviors stepped. A request whose activity is suspended is held: its
+// behavior is stopped (stop(), then let go) and made afresh from the same
+// request when the activity is resumed, and its timeout counts only the
+// cycles it ran; a request whose activity was interrupted is dropped: the
+// behavior is stopped and the request ends Outcome::interrupted.
 
 #include <cstdint>
 #include <exception>
@@ -61,24 +68,37 @@ class RobotExecutor final : public activity::Executor {
   activity::RequestId submit(activity::BehaviorRequest request, activity::Completion* completion) override;
   void cancel(activity::RequestId id) noexcept override;
   void adopt(activity::Activity activity) override;
+  activity::RequestId watch(activity::Watch watch, activity::Completion* completion) override;
+  activity::Board& board() noexcept override { return board_; }
+  const activity::Board& board() const noexcept { return board_; }
 
  private:
+  static constexpr std::size_t no_trace = static_cast<std::size_t>(-1);
+
   struct Active {
     activity::RequestId id = 0;
     activity::Completion* completion = nullptr;  // not owned; null for noblock
-    std::unique_ptr<RunningBehavior> behavior;   // null when the catalogue refused it
+    activity::BehaviorRequest request;           // kept to make the behavior afresh after a hold
+    std::unique_ptr<RunningBehavior> behavior;   // null when refused, held, or a watch
+    std::optional<activity::Watch> watch;        // set for waitfor and wait_signal
     std::optional<std::uint64_t> deadline;       // cycle at which it times out
-    std::size_t trace_index = 0;
+    std::uint64_t since = 0;                     // cycle it was submitted in
+    bool held = false;                           // its behavior was stopped for a suspension
+    std::size_t trace_index = no_trace;
     bool ended = false;  // this cycle: result is final
     activity::BehaviorResult result;
     std::string why;
   };
 
+  activity::Standing standing(const Active& active) const noexcept;
+  bool hold(Active& active);
+  bool ready(Active& active);
   void step_behaviors();
   void complete_ended();
   void finish_main();
   void close_entry(Active& active, activity::Outcome outcome);
 
+  activity::Board board_;  // first: the activities' frames leave it when they are destroyed
   BehaviorCatalogue& catalogue_;
   ExecutorHooks hooks_;
   std::uint64_t cycle_ = 0;
