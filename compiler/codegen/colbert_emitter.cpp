@@ -16,14 +16,21 @@ std::string comment_safe(const std::string& text) {
   return safe;
 }
 
+// Colbert's `timeout N` counts 100 ms cycles (thesis 3.2.4: `start FollowCorridor(C,D) timeout 100;`).
+std::string colbert_timeout(const plan::Step& step) {
+  return step.binding.timeout ? fmt::format(" timeout {}", step.binding.timeout->count() / 100) : "";
+}
+
 void colbert_branch(const plan::Step& first, int depth, std::string& out) {
   const std::string indent(static_cast<std::size_t>(2 * depth), ' ');
   for (const plan::Step* step : branch_steps(first)) {
     switch (step->kind) {
-      case plan::Step::Kind::action: out += fmt::format("{}start {};\n", indent, colbert_name(step->action)); break;
+      case plan::Step::Kind::action:
+        out += fmt::format("{}start {}{};\n", indent, colbert_name(step->action), colbert_timeout(*step));
+        break;
       case plan::Step::Kind::sense: {
         const std::string name = colbert_name(step->action);
-        out += fmt::format("{}start {};\n{}if ({}_T) {{\n", indent, name, indent, name);
+        out += fmt::format("{}start {}{};\n{}if ({}_T) {{\n", indent, name, colbert_timeout(*step), indent, name);
         colbert_branch(step->next[0], depth + 1, out);
         out += fmt::format("{}}}\n{}else {{\n", indent, indent);
         colbert_branch(step->next[1], depth + 1, out);

@@ -58,8 +58,7 @@ class ActionTable {
     auto found = by_name_.find(step.action);
     if (found != by_name_.end()) {
       const plan::Step& seen = *found->second.first_use;
-      if (seen.binding.behavior != step.binding.behavior || seen.binding.artifacts != step.binding.artifacts ||
-          seen.cost != step.cost)
+      if (seen.binding != step.binding || seen.cost != step.cost)
         throw std::invalid_argument(fmt::format("action `{}` appears with two bindings or costs", step.action));
       return;
     }
@@ -151,9 +150,14 @@ std::string action_constant(const plan::Step& step, const std::string& identifie
                               : fmt::format("// {}: the KB binds no behavior, the executor resolves the action's name; cost {}",
                                             step.action, step.cost);
   if (step.kind == plan::Step::Kind::sense) comment += fmt::format("; senses {}", step.proposition);
+  std::string timeout;  // the KB's `timeout`: every start of the action has it
+  if (step.binding.timeout) {
+    comment += fmt::format(", timeout {} ms", step.binding.timeout->count());
+    timeout = fmt::format(", std::chrono::milliseconds{{{}}}", step.binding.timeout->count());
+  }
   const std::string braced_artifacts = artifacts.empty() ? "{}" : fmt::format("{{{}}}", fmt::join(artifacts, ", "));
-  return fmt::format("{}\nconst tino::activity::Action {}{{{}, {{{}, {}}}, {}}};\n", comment, identifier,
-                     cpp_string(step.action), cpp_string(behavior), braced_artifacts, step.cost);
+  return fmt::format("{}\nconst tino::activity::Action {}{{{}, {{{}, {}}}, {}{}}};\n", comment, identifier,
+                     cpp_string(step.action), cpp_string(behavior), braced_artifacts, step.cost, timeout);
 }
 
 }  // namespace

@@ -34,6 +34,7 @@ Json branch_json(const plan::Step& first) {
       node["behavior"] = step->binding.behavior;
       node["artifacts"] = step->binding.artifacts;
       node["cost"] = step->cost;
+      if (step->binding.timeout) node["timeout_ms"] = step->binding.timeout->count();
     }
     if (step->kind == plan::Step::Kind::sense) {
       node["proposition"] = step->proposition;

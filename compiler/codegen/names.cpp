@@ -88,10 +88,13 @@ std::string thesis_abbreviation(std::string_view colbert) {
 
 std::string normalise_colbert_listing(std::string_view listing) {
   static const std::regex ocr_off{"([0-9])0ff$"};
+  // A KB's timeouts are not part of the plan: the thesis's listings have none.
+  static const std::regex start_timeout{"^(\\s*start [A-Za-z0-9_]+) timeout [0-9]+;"};
   std::istringstream lines{strip_comments(listing)};
   std::string line;
   std::string out;
   while (std::getline(lines, line)) {
+    line = std::regex_replace(line, start_timeout, "$1;");
     while (!line.empty() && std::isspace(static_cast<unsigned char>(line.back()))) line.pop_back();
     if (line.find_first_not_of(" \t") == std::string::npos) continue;
     std::string normal;

@@ -35,6 +35,7 @@ std::string thesis_abbreviation(std::string_view colbert);
 // dropped, trailing blanks removed, every upper-case name abbreviated as
 // above, and the PDF extraction's `0ff` for `Off` after a digit repaired
 // (`COND_PLAN_FOR_LightRoom100ff` -> `COND_PLAN_FOR_LightRoom10Off`).
+// A `timeout N` on a start is dropped: it is a binding option, not the plan.
 std::string normalise_colbert_listing(std::string_view listing);
 
 }  // namespace tino::codegen

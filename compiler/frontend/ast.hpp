@@ -95,11 +95,19 @@ struct IndividualDecl : Node {              // individual Door4 [: C];
   std::optional<Conjunction> description;
 };
 
+// A binding's `timeout 30 s`: the amount and its unit as written (the unit
+// is checked by the elaboration, which knows `s` and `ms`).
+struct BindingTimeout : Node {
+  double amount = 0;
+  Identifier unit;
+};
+
 // The runtime behavior that implements an action, with its artifacts:
-// `= FollowCorridor(Corridor1, Corridor5)`.
+// `= FollowCorridor(Corridor1, Corridor5)`, and its options: `timeout 30 s`.
 struct Binding : Node {
   Identifier behavior;
   std::vector<Identifier> arguments;
+  std::optional<BindingTimeout> timeout;
 };
 
 // moving FollowC1ToC5 [= FollowCorridor(Corridor1, Corridor5)] [cost 2];

@@ -58,8 +58,9 @@ struct Printer {
   }
   static std::string binding(const std::optional<Binding>& b) {
     if (!b) return "";
-    if (b->arguments.empty()) return " = " + b->behavior.text;
-    return fmt::format(" = {}({})", b->behavior.text, join(b->arguments));
+    const std::string timeout = b->timeout ? fmt::format(" timeout {} {}", number(b->timeout->amount), b->timeout->unit.text) : "";
+    if (b->arguments.empty()) return " = " + b->behavior.text + timeout;
+    return fmt::format(" = {}({}){}", b->behavior.text, join(b->arguments), timeout);
   }
   static std::string cost(const std::optional<double>& c) { return c ? " cost " + number(*c) : ""; }
   std::string operator()(const MovingAction& s) const {

@@ -46,6 +46,7 @@ class Walker {
   void operator()(Binding& b) {
     v_.node(b), (*this)(b.behavior);
     for (Identifier& a : b.arguments) v_.node(a), v_.value(a);
+    if (b.timeout) v_.node(*b.timeout), v_.node(b.timeout->unit);  // a unit, not a name
   }
   void operator()(std::optional<Binding>& b) {
     if (b) (*this)(*b);

@@ -7,6 +7,7 @@
 
 #include "kb/checks.hpp"
 #include "kb/resolve.hpp"
+#include "kb/timeout.hpp"
 
 namespace tino::kb {
 namespace {
@@ -145,8 +146,9 @@ class Elaborator {
     action.name = name.text;
     action.loc = name.loc;
     if (binding) {
-      Binding bound{binding->behavior.text, {}, binding->loc};
+      Binding bound{binding->behavior.text, {}, binding->loc, std::nullopt};
       for (const auto& argument : binding->arguments) bound.artifacts.push_back(argument.text);
+      if (binding->timeout) bound.timeout = binding_timeout(*binding->timeout, diagnostics_);
       action.binding = std::move(bound);
     }
     if (cost) {

@@ -5,6 +5,7 @@
 // and the origin of the statement that produced them, so that diagnostics and
 // explanations can point at what the user wrote.
 
+#include <chrono>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -53,6 +54,7 @@ struct Binding {
   std::string behavior;
   std::vector<std::string> artifacts;
   SourceLoc loc;
+  std::optional<std::chrono::milliseconds> timeout{};  // `timeout 30 s`, whole executor cycles
 };
 
 struct Action {

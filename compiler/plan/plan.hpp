@@ -5,8 +5,10 @@
 // SUCCESS or FAIL (semantics.md section 3). It carries the KB's names and the
 // runtime bindings, so that the generators need nothing else from the KB.
 
+#include <chrono>
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -17,6 +19,9 @@ namespace tino::plan {
 struct Binding {
   std::string behavior;                // "FollowCorridor"; empty when the KB binds none
   std::vector<std::string> artifacts;  // {"Corridor1", "Corridor5"}
+  std::optional<std::chrono::milliseconds> timeout{};  // `timeout 30 s`, whole 100 ms cycles
+
+  friend bool operator==(const Binding&, const Binding&) = default;
 };
 
 struct Step {

@@ -21,7 +21,7 @@ plan::Step to_step(const PlanTree& node, const kb::Model& model) {
   const kb::Action& action = model.actions[node.action];
   step.action = action.name;
   step.cost = action.cost;
-  if (action.binding) step.binding = {action.binding->behavior, action.binding->artifacts};
+  if (action.binding) step.binding = {action.binding->behavior, action.binding->artifacts, action.binding->timeout};
   if (node.kind == PlanTree::Kind::sense) {
     step.proposition = model.concept_name(action.proposition);
     step.negation = model.concept_name(action.negation);

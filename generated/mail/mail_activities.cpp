@@ -15,18 +15,18 @@ namespace actions {
 const tino::activity::Action FollowC1ToD2{"FollowC1ToD2", {"FollowCorridor", {"Corridor1", "Door2"}}, 1};
 // SenseOpenDoor2 = SenseDoor(Door2), cost 1; senses OpenDoor2
 const tino::activity::Action SenseOpenDoor2{"SenseOpenDoor2", {"SenseDoor", {"Door2"}}, 1};
-// EnterD2 = EnterDoor(Door2), cost 1
-const tino::activity::Action EnterD2{"EnterD2", {"EnterDoor", {"Door2"}}, 1};
+// EnterD2 = EnterDoor(Door2), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD2{"EnterD2", {"EnterDoor", {"Door2"}}, 1, std::chrono::milliseconds{60000}};
 // PickUp = PickUp(), cost 1
 const tino::activity::Action PickUp{"PickUp", {"PickUp", {}}, 1};
-// ExitD2 = ExitDoor(Door2), cost 1
-const tino::activity::Action ExitD2{"ExitD2", {"ExitDoor", {"Door2"}}, 1};
+// ExitD2 = ExitDoor(Door2), cost 1, timeout 60000 ms
+const tino::activity::Action ExitD2{"ExitD2", {"ExitDoor", {"Door2"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC1ToD4 = FollowCorridor(Corridor1, Door4), cost 1
 const tino::activity::Action FollowC1ToD4{"FollowC1ToD4", {"FollowCorridor", {"Corridor1", "Door4"}}, 1};
 // SenseOpenDoor4 = SenseDoor(Door4), cost 1; senses OpenDoor4
 const tino::activity::Action SenseOpenDoor4{"SenseOpenDoor4", {"SenseDoor", {"Door4"}}, 1};
-// EnterD4 = EnterDoor(Door4), cost 1
-const tino::activity::Action EnterD4{"EnterD4", {"EnterDoor", {"Door4"}}, 1};
+// EnterD4 = EnterDoor(Door4), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD4{"EnterD4", {"EnterDoor", {"Door4"}}, 1, std::chrono::milliseconds{60000}};
 // PutDown = PutDown(), cost 1
 const tino::activity::Action PutDown{"PutDown", {"PutDown", {}}, 1};
 // FollowC1ToC5 = FollowCorridor(Corridor1, Corridor5), cost 1
@@ -37,8 +37,8 @@ const tino::activity::Action FollowC5ToC7{"FollowC5ToC7", {"FollowCorridor", {"C
 const tino::activity::Action FollowC7ToD8{"FollowC7ToD8", {"FollowCorridor", {"Corridor7", "Door8"}}, 1};
 // SenseOpenDoor8 = SenseDoor(Door8), cost 1; senses OpenDoor8
 const tino::activity::Action SenseOpenDoor8{"SenseOpenDoor8", {"SenseDoor", {"Door8"}}, 1};
-// EnterD8 = EnterDoor(Door8), cost 1
-const tino::activity::Action EnterD8{"EnterD8", {"EnterDoor", {"Door8"}}, 1};
+// EnterD8 = EnterDoor(Door8), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD8{"EnterD8", {"EnterDoor", {"Door8"}}, 1, std::chrono::milliseconds{60000}};
 
 }  // namespace actions
 

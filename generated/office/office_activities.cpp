@@ -15,8 +15,8 @@ namespace actions {
 const tino::activity::Action FollowC1ToD4{"FollowC1ToD4", {"FollowCorridor", {"Corridor1", "Door4"}}, 1};
 // SenseOpenDoor4 = SenseDoor(Door4), cost 1; senses OpenDoor4
 const tino::activity::Action SenseOpenDoor4{"SenseOpenDoor4", {"SenseDoor", {"Door4"}}, 1};
-// EnterD4 = EnterDoor(Door4), cost 1
-const tino::activity::Action EnterD4{"EnterD4", {"EnterDoor", {"Door4"}}, 1};
+// EnterD4 = EnterDoor(Door4), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD4{"EnterD4", {"EnterDoor", {"Door4"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC1ToC5 = FollowCorridor(Corridor1, Corridor5), cost 1
 const tino::activity::Action FollowC1ToC5{"FollowC1ToC5", {"FollowCorridor", {"Corridor1", "Corridor5"}}, 1};
 // FollowC5ToC7 = FollowCorridor(Corridor5, Corridor7), cost 1
@@ -25,8 +25,8 @@ const tino::activity::Action FollowC5ToC7{"FollowC5ToC7", {"FollowCorridor", {"C
 const tino::activity::Action FollowC7ToD8{"FollowC7ToD8", {"FollowCorridor", {"Corridor7", "Door8"}}, 1};
 // SenseOpenDoor8 = SenseDoor(Door8), cost 1; senses OpenDoor8
 const tino::activity::Action SenseOpenDoor8{"SenseOpenDoor8", {"SenseDoor", {"Door8"}}, 1};
-// EnterD8 = EnterDoor(Door8), cost 1
-const tino::activity::Action EnterD8{"EnterD8", {"EnterDoor", {"Door8"}}, 1};
+// EnterD8 = EnterDoor(Door8), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD8{"EnterD8", {"EnterDoor", {"Door8"}}, 1, std::chrono::milliseconds{60000}};
 
 }  // namespace actions
 

@@ -13,22 +13,22 @@ namespace actions {
 
 // SenseOpenDoor2 = SenseDoor(Door2), cost 1; senses OpenDoor2
 const tino::activity::Action SenseOpenDoor2{"SenseOpenDoor2", {"SenseDoor", {"Door2"}}, 1};
-// ExitD2 = ExitDoor(Door2), cost 1
-const tino::activity::Action ExitD2{"ExitD2", {"ExitDoor", {"Door2"}}, 1};
+// ExitD2 = ExitDoor(Door2), cost 1, timeout 60000 ms
+const tino::activity::Action ExitD2{"ExitD2", {"ExitDoor", {"Door2"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC1ToD3 = FollowCorridor(Corridor1, Door3), cost 1
 const tino::activity::Action FollowC1ToD3{"FollowC1ToD3", {"FollowCorridor", {"Corridor1", "Door3"}}, 1};
 // SenseOpenDoor3 = SenseDoor(Door3), cost 1; senses OpenDoor3
 const tino::activity::Action SenseOpenDoor3{"SenseOpenDoor3", {"SenseDoor", {"Door3"}}, 1};
-// EnterD3 = EnterDoor(Door3), cost 1
-const tino::activity::Action EnterD3{"EnterD3", {"EnterDoor", {"Door3"}}, 1};
-// ExitD3 = ExitDoor(Door3), cost 1
-const tino::activity::Action ExitD3{"ExitD3", {"ExitDoor", {"Door3"}}, 1};
+// EnterD3 = EnterDoor(Door3), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD3{"EnterD3", {"EnterDoor", {"Door3"}}, 1, std::chrono::milliseconds{60000}};
+// ExitD3 = ExitDoor(Door3), cost 1, timeout 60000 ms
+const tino::activity::Action ExitD3{"ExitD3", {"ExitDoor", {"Door3"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC1ToD4 = FollowCorridor(Corridor1, Door4), cost 1
 const tino::activity::Action FollowC1ToD4{"FollowC1ToD4", {"FollowCorridor", {"Corridor1", "Door4"}}, 1};
 // SenseOpenDoor4 = SenseDoor(Door4), cost 1; senses OpenDoor4
 const tino::activity::Action SenseOpenDoor4{"SenseOpenDoor4", {"SenseDoor", {"Door4"}}, 1};
-// EnterD4 = EnterDoor(Door4), cost 1
-const tino::activity::Action EnterD4{"EnterD4", {"EnterDoor", {"Door4"}}, 1};
+// EnterD4 = EnterDoor(Door4), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD4{"EnterD4", {"EnterDoor", {"Door4"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC1ToC5 = FollowCorridor(Corridor1, Corridor5), cost 1
 const tino::activity::Action FollowC1ToC5{"FollowC1ToC5", {"FollowCorridor", {"Corridor1", "Corridor5"}}, 1};
 // FollowC5ToC7 = FollowCorridor(Corridor5, Corridor7), cost 1
@@ -37,28 +37,28 @@ const tino::activity::Action FollowC5ToC7{"FollowC5ToC7", {"FollowCorridor", {"C
 const tino::activity::Action FollowC7ToD8{"FollowC7ToD8", {"FollowCorridor", {"Corridor7", "Door8"}}, 1};
 // SenseOpenDoor8 = SenseDoor(Door8), cost 1; senses OpenDoor8
 const tino::activity::Action SenseOpenDoor8{"SenseOpenDoor8", {"SenseDoor", {"Door8"}}, 1};
-// EnterD8 = EnterDoor(Door8), cost 1
-const tino::activity::Action EnterD8{"EnterD8", {"EnterDoor", {"Door8"}}, 1};
-// ExitD4 = ExitDoor(Door4), cost 1
-const tino::activity::Action ExitD4{"ExitD4", {"ExitDoor", {"Door4"}}, 1};
+// EnterD8 = EnterDoor(Door8), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD8{"EnterD8", {"EnterDoor", {"Door8"}}, 1, std::chrono::milliseconds{60000}};
+// ExitD4 = ExitDoor(Door4), cost 1, timeout 60000 ms
+const tino::activity::Action ExitD4{"ExitD4", {"ExitDoor", {"Door4"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC5ToD6 = FollowCorridor(Corridor5, Door6), cost 1
 const tino::activity::Action FollowC5ToD6{"FollowC5ToD6", {"FollowCorridor", {"Corridor5", "Door6"}}, 1};
 // SenseOpenDoor6 = SenseDoor(Door6), cost 1; senses OpenDoor6
 const tino::activity::Action SenseOpenDoor6{"SenseOpenDoor6", {"SenseDoor", {"Door6"}}, 1};
-// EnterD6 = EnterDoor(Door6), cost 1
-const tino::activity::Action EnterD6{"EnterD6", {"EnterDoor", {"Door6"}}, 1};
-// ExitD8 = ExitDoor(Door8), cost 1
-const tino::activity::Action ExitD8{"ExitD8", {"ExitDoor", {"Door8"}}, 1};
+// EnterD6 = EnterDoor(Door6), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD6{"EnterD6", {"EnterDoor", {"Door6"}}, 1, std::chrono::milliseconds{60000}};
+// ExitD8 = ExitDoor(Door8), cost 1, timeout 60000 ms
+const tino::activity::Action ExitD8{"ExitD8", {"ExitDoor", {"Door8"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC7ToC5 = FollowCorridor(Corridor7, Corridor5), cost 1
 const tino::activity::Action FollowC7ToC5{"FollowC7ToC5", {"FollowCorridor", {"Corridor7", "Corridor5"}}, 1};
-// ExitD6 = ExitDoor(Door6), cost 1
-const tino::activity::Action ExitD6{"ExitD6", {"ExitDoor", {"Door6"}}, 1};
+// ExitD6 = ExitDoor(Door6), cost 1, timeout 60000 ms
+const tino::activity::Action ExitD6{"ExitD6", {"ExitDoor", {"Door6"}}, 1, std::chrono::milliseconds{60000}};
 // FollowC5ToC1 = FollowCorridor(Corridor5, Corridor1), cost 1
 const tino::activity::Action FollowC5ToC1{"FollowC5ToC1", {"FollowCorridor", {"Corridor5", "Corridor1"}}, 1};
 // FollowC1ToD2 = FollowCorridor(Corridor1, Door2), cost 1
 const tino::activity::Action FollowC1ToD2{"FollowC1ToD2", {"FollowCorridor", {"Corridor1", "Door2"}}, 1};
-// EnterD2 = EnterDoor(Door2), cost 1
-const tino::activity::Action EnterD2{"EnterD2", {"EnterDoor", {"Door2"}}, 1};
+// EnterD2 = EnterDoor(Door2), cost 1, timeout 60000 ms
+const tino::activity::Action EnterD2{"EnterD2", {"EnterDoor", {"Door2"}}, 1, std::chrono::milliseconds{60000}};
 // DetectLightRoom10 = DetectLight(Room10), cost 1; senses LightRoom10On
 const tino::activity::Action DetectLightRoom10{"DetectLightRoom10", {"DetectLight", {"Room10"}}, 1};
 // DetectLightRoom11 = DetectLight(Room11), cost 1; senses LightRoom11On

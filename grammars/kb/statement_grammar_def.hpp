@@ -89,8 +89,14 @@ x3::rule<probability_id, double> const probability = "a probability between 0 an
 auto const argument = named<ast::Identifier>("an argument after `,`", value);
 auto const arguments_def =
     lit(')') | (value[push] > *(',' > argument[push]) > named("`)` after the arguments", lit(')')));
+// The binding's option `timeout N unit` (colbert: the per-action timeout).
+struct binding_timeout_id;
+x3::rule<binding_timeout_id, ast::BindingTimeout> const binding_timeout = "a binding's timeout";
+auto const binding_timeout_def =
+    locate[kw("timeout") > named<double>("a number after `timeout`", number) >
+           named<ast::Identifier>("a unit after the timeout's number (`s` or `ms`)", identifier)];
 auto const binding_def =
-    locate[identifier >> ((lit('(') > arguments) | x3::attr(std::vector<ast::Identifier>{}))];
+    locate[identifier >> ((lit('(') > arguments) | x3::attr(std::vector<ast::Identifier>{})) >> -binding_timeout];
 auto const cost = -(kw("cost") > named<double>("a number after `cost`", number));
 auto const check_probability = [](auto& context) {
   _val(context) = _attr(context);
@@ -276,7 +282,7 @@ struct statement_id {
 auto const knowledge_base_def = statement_list_parser{};
 
 BOOST_SPIRIT_DEFINE(concept_names, disjoint_names, role_names, persisting_names, variables, concept_decl,
-                    disjoint_decl, role_decl, individual_decl, arguments, binding, probability, moving_decl,
+                    disjoint_decl, role_decl, individual_decl, arguments, binding_timeout, binding, probability, moving_decl,
                     sensing_decl, sense_rule, persist_scope, persist_decl, init_decl, goal_name, goal_decl, include_decl,
                     row, rows, family_decl, alternatives, disjunction_stmt, specialization_stmt,
                     definition_stmt, rule_stmt, bad_left_side, statement, knowledge_base)

@@ -236,9 +236,9 @@ void report_expected(ParseState& state, char const* where, std::string_view whic
     }
     std::string_view keyword = statement_keyword(state.begin, where);
     if ((keyword == "moving" || keyword == "sensing") &&
-        (next_token == "=" || next_token == "cost" || next_token == "prior")) {
-      d.help("the optional parts of an action come in this order: `= Behavior(...)`, "
-                         "`cost N`, `prior P` (sensing only)");
+        (next_token == "=" || next_token == "cost" || next_token == "prior" || next_token == "timeout")) {
+      d.help("the optional parts of an action come in this order: `= Behavior(...)` (with its "
+                         "`timeout N s`), `cost N`, `prior P` (sensing only)");
     }
     return;
   }

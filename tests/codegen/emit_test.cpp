@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "codegen/emit.hpp"
+#include "codegen/names.hpp"
 #include "codegen/thesis_plans.hpp"
 #include "golden_tiny.hpp"
 
@@ -249,4 +250,30 @@ TEST_CASE("the generated C++ is laid out as clang-format lays it out") {
     again << std::ifstream{formatted}.rdbuf();
     CHECK_MESSAGE(again.str() == text, name, " changes under clang-format");
   }
+}
+
+TEST_CASE("a binding's timeout reaches the action constant, the Colbert listing and the JSON") {
+  using namespace std::chrono_literals;
+  auto plan = tiny_plan();
+  // The plan's EnterD4 step: follow -> sense -> (enter | fail).
+  plan::Step& enter_step = plan.root.next[0].next[0];
+  REQUIRE(enter_step.action == "EnterD4");
+  enter_step.binding.timeout = 30s;
+  const auto files = codegen::emit_cpp_activities({plan});
+  CHECK(count(files.source_text,
+              R"(const tino::activity::Action EnterD4{"EnterD4", {"EnterDoor", {"Door4"}}, 1, std::chrono::milliseconds{30000}};)") ==
+        1);
+  CHECK(count(files.source_text, "// EnterD4 = EnterDoor(Door4), cost 1, timeout 30000 ms") == 1);
+  const auto colbert = codegen::emit_colbert({plan});
+  CHECK(count(colbert, "start ENTERD4 timeout 300;") == 1);
+  CHECK(count(codegen::normalise_colbert_listing(colbert), "timeout") == 0);
+  const auto json = nlohmann::json::parse(codegen::emit_plan_json({plan}));
+  const auto& sense = json["plans"][0]["steps"][1];
+  CHECK(sense["if_true"][0]["timeout_ms"] == 30000);
+  CHECK_FALSE(json["plans"][0]["steps"][0].contains("timeout_ms"));
+
+  // The same action with and without a timeout is two bindings.
+  auto other = tiny_plan();
+  other.goal_name = "Other";
+  CHECK_THROWS_AS(codegen::emit_cpp_activities({plan, other}), std::invalid_argument);
 }

@@ -95,8 +95,8 @@ TEST_CASE("hints for a spaced sensing outcome, action parts out of order, a list
         "help: write a sensing outcome right after the action's name, without a space: `SenseOpenDoor4+`");
   REQUIRE(d[1].notes.size() == 1);
   CHECK(shown(d[1].notes[0]) ==
-        "help: the optional parts of an action come in this order: `= Behavior(...)`, `cost N`, `prior P` "
-        "(sensing only)");
+        "help: the optional parts of an action come in this order: `= Behavior(...)` (with its `timeout N s`), "
+        "`cost N`, `prior P` (sensing only)");
   CHECK(d[2].notes.empty());
   CHECK(errors_of("persist A, through M;") == std::vector<std::string>{"1:12: expected a concept name after `,`"});
   CHECK(errors_of("for X, in 1 { A ≤ B; }") == std::vector<std::string>{"1:8: expected a variable name after `,`"});
