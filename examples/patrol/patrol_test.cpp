@@ -3,6 +3,7 @@
 // the plans tested (tinoc's of kb/surveillance.kb, or the fixture).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -99,4 +100,76 @@ TEST_CASE(TINO_PATROL_VARIANT ": LIGHTS_PATROL checks the four rooms and reports
   CHECK(lit.outcome == Outcome::failed);
   CHECK(examples::explain_failure(lit) == "a light in Room12 has been detected");
   CHECK(entered(lit).size() == 3);  // Room10, Room11, Room12, and no further
+}
+
+namespace {
+
+using namespace std::chrono_literals;
+
+activity::RunResult operated(const std::string& main, activity::Script script, int rounds,
+                             std::vector<examples::TimedSignal> signals) {
+  auto activity = examples::surveillance_registry(rounds).make(main);
+  REQUIRE(activity.has_value());
+  activity::ScriptedExecutor executor{std::move(script)};
+  return executor.run(examples::OPERATOR(std::move(*activity), std::move(signals)));
+}
+
+// The trace without the main activity's AvoidObstacles.
+std::vector<std::string> plan_steps(const activity::RunResult& run) {
+  std::vector<std::string> steps;
+  for (const auto& entry : run.trace)
+    if (entry.behavior.name != "AvoidObstacles") steps.push_back(entry.action);
+  return steps;
+}
+
+}  // namespace
+
+TEST_CASE(TINO_PATROL_VARIANT ": SURVEILLANCE starts AvoidObstacles and the patrol alongside, and ends with it") {
+  const auto script = all_doors_open();
+  const auto patrol = run("PATROL", script, 1);
+  const auto main = run("SURVEILLANCE", script, 1);
+  CHECK(main.outcome == Outcome::succeeded);
+  REQUIRE(!main.trace.empty());
+  CHECK(main.trace[0].behavior.name == "AvoidObstacles");
+  CHECK(main.trace[0].noblock);
+  CHECK(plan_steps(main) == patrol.started());
+  // It sees the patrol end in the completion pass in which the patrol's last step ends.
+  CHECK(main.cycles == patrol.cycles);
+}
+
+TEST_CASE(TINO_PATROL_VARIANT ": a paused patrol does nothing until it is resumed, and stop ends it") {
+  const auto script = all_doors_open();
+  const auto unpaused = operated("SURVEILLANCE", script, examples::forever, {{8s, "main", "stop"}});
+  const auto paused = operated("SURVEILLANCE", script, examples::forever,
+                               {{2s, "main", "pause"}, {5s, "main", "resume"}, {8s, "main", "stop"}});
+  REQUIRE(paused.outcome == Outcome::succeeded);
+  REQUIRE(unpaused.outcome == Outcome::succeeded);
+  // Stopped at cycle 80, in the pass the signal is seen (one cycle after it is sent).
+  CHECK(paused.cycles == 81);
+  // Nothing of the patrol starts while it is suspended (cycles 21 to 51 allow
+  // for the pass in which SURVEILLANCE sees each signal).
+  for (const auto& entry : paused.trace) {
+    CHECK_MESSAGE((entry.started <= 21 || entry.started >= 51), describe(entry), " started at ", entry.started);
+  }
+  // The pause costs time, not steps: the paused run did a prefix of the other's steps.
+  const auto steps = plan_steps(paused);
+  const auto all = plan_steps(unpaused);
+  REQUIRE(steps.size() < all.size());
+  CHECK(std::equal(steps.begin(), steps.end(), all.begin()));
+  // The step running at the stop ended interrupted.
+  CHECK(paused.trace.back().outcome == Outcome::interrupted);
+}
+
+TEST_CASE(TINO_PATROL_VARIANT ": SURVEILLANCE fails when its patrol fails, and the failure is explained") {
+  auto script = all_doors_open();
+  script.world["LightRoom12On"] = true;
+  const auto lit = operated("LIGHTS_SURVEILLANCE", script, examples::forever, {});
+  CHECK(lit.outcome == Outcome::failed);
+  CHECK(examples::explain_failure(lit) == "a light in Room12 has been detected");
+
+  script = all_doors_open();
+  script.world["OpenDoor3"] = false;
+  const auto closed = run("SURVEILLANCE", script, 1);
+  CHECK(closed.outcome == Outcome::failed);
+  CHECK(examples::explain_failure(closed).find("Door3") != std::string::npos);
 }

@@ -4,6 +4,8 @@
 //
 //   tino-patrol PATROL --rounds 1 --all-doors-open
 //   tino-patrol LIGHTS_PATROL --rounds 1 --all-doors-open --set LightRoom12On=true
+//   tino-patrol SURVEILLANCE --all-doors-open --signal 2:pause --signal 5:resume --signal 8:stop
+#include <charconv>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -26,7 +28,24 @@ int main(int argc, char** argv) {
   app.add_flag("--all-doors-open", all_open, "every door open and every light off");
   app.add_option("--set", settings, "a sensed proposition's value, e.g. OpenDoor4=false");
   app.add_option("--max-cycles", max_cycles, "stop after this many 100 ms cycles");
+  std::vector<std::string> signal_texts;
+  app.add_option("--signal", signal_texts,
+                 "SECONDS:SIGNAL, sent to the activity (named `main`) at that time of the run: "
+                 "pause, resume or stop for SURVEILLANCE");
   CLI11_PARSE(app, argc, argv);
+
+  std::vector<tino::examples::TimedSignal> signals;
+  for (const auto& text : signal_texts) {
+    const auto colon = text.find(':');
+    double seconds = -1;
+    if (colon != std::string::npos) std::from_chars(text.data(), text.data() + colon, seconds);
+    if (colon == std::string::npos || seconds < 0 || colon + 1 == text.size()) {
+      std::fprintf(stderr, "error: `--signal %s`: expected SECONDS:SIGNAL, e.g. 2.5:pause\n", text.c_str());
+      return 2;
+    }
+    signals.push_back({std::chrono::milliseconds{static_cast<long long>(seconds * 1000 + 0.5)}, "main",
+                       text.substr(colon + 1)});
+  }
 
   tino::activity::Script script;
   script.max_cycles = max_cycles;
@@ -53,7 +72,8 @@ int main(int argc, char** argv) {
   }
   try {
     tino::activity::ScriptedExecutor executor{script};
-    const auto run = executor.run(std::move(*activity));
+    const auto run = executor.run(signals.empty() ? std::move(*activity)
+                                                  : tino::examples::OPERATOR(std::move(*activity), signals));
     for (const auto& entry : run.trace) fmt::print("{:>6}  {}\n", entry.started, describe(entry));
     fmt::print("{} {} after {} cycles, cost {}\n", name, to_string(run.outcome), run.cycles, run.cost);
     if (auto why = tino::examples::explain_failure(run); !why.empty()) fmt::print("{}\n", why);
