@@ -1,0 +1,2 @@
+add_executable(bench_frontend bench_frontend.cpp)
+target_link_libraries(bench_frontend PRIVATE tino_driver tino_bench_generator CLI11::CLI11)

@@ -1,0 +1,130 @@
+// Front-end benchmark (issue 12, section 6): parse, elaborate and reason
+// (what `tinoc --check` runs) on the generated office buildings, with each
+// phase's throughput in MB/s of KB text and the peak memory. Each building
+// is measured in a child process so that its peak RSS is its own; the KB
+// text is generated before the clock starts, and the RSS it costs is
+// printed beside the peak.
+//
+// The issue's target: the whole front end of the 8 MB KB of N = 3,333 in
+// at most 0.1 s (80 MB/s) and 100 MB peak.
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <optional>
+#include <vector>
+
+#include "driver/compilation.hpp"
+#include "generator/office_building.hpp"
+
+namespace {
+
+using namespace tino;
+using clock_type = std::chrono::steady_clock;
+
+struct Measurement {
+  double megabytes = 0;
+  double parse_seconds = 0, elaborate_seconds = 0, reason_seconds = 0;
+  long kb_rss_kib = 0;  // RSS with the KB text generated, before the front end
+  long peak_kib = 0;
+};
+
+long current_peak_kib() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+double seconds(clock_type::time_point from, clock_type::time_point to) {
+  return std::chrono::duration<double>(to - from).count();
+}
+
+// Runs in the child: returns 0 and writes the figures to `out`.
+int measure(const bench::BuildingSpec& spec, int out) {
+  Measurement m;
+  std::string kb = bench::office_building_kb(spec);
+  m.megabytes = static_cast<double>(kb.size()) / 1e6;
+  m.kb_rss_kib = current_peak_kib();
+  driver::Compilation compilation;
+  auto t0 = clock_type::now();
+  if (!compilation.parse_text("building.kb", std::move(kb))) return 1;
+  auto t1 = clock_type::now();
+  if (!compilation.elaborate()) return 1;
+  auto t2 = clock_type::now();
+  if (!compilation.reason()) return 1;
+  auto t3 = clock_type::now();
+  m.parse_seconds = seconds(t0, t1);
+  m.elaborate_seconds = seconds(t1, t2);
+  m.reason_seconds = seconds(t2, t3);
+  if (write(out, &m, sizeof m) != static_cast<ssize_t>(sizeof m)) return 1;
+  return 0;
+}
+
+std::optional<Measurement> measure_in_child(const bench::BuildingSpec& spec) {
+  int pipe_ends[2];
+  if (pipe(pipe_ends) != 0) return std::nullopt;
+  pid_t child = fork();
+  if (child == 0) {
+    close(pipe_ends[0]);
+    _exit(measure(spec, pipe_ends[1]));
+  }
+  close(pipe_ends[1]);
+  Measurement m;
+  ssize_t got = read(pipe_ends[0], &m, sizeof m);
+  close(pipe_ends[0]);
+  int status = 0;
+  rusage usage{};
+  wait4(child, &status, 0, &usage);
+  if (got != static_cast<ssize_t>(sizeof m) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
+  m.peak_kib = usage.ru_maxrss;
+  return m;
+}
+
+std::string throughput(double megabytes, double seconds) {
+  return seconds > 0 ? fmt::format("{:.1f}", megabytes / seconds) : "-";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"Front-end benchmark (parse, elaborate, reason) on generated office buildings"};
+  std::vector<int> sizes{333, 3333};
+  int repeats = 3;
+  app.add_option("--corridors", sizes, "corridor counts (mode (a) buildings, as bench_planner's)");
+  app.add_option("--repeats", repeats, "runs per building; the fastest is printed")->check(CLI::PositiveNumber);
+  CLI11_PARSE(app, argc, argv);
+
+  fmt::print("issue 12's figures for N = 3333 (8.0 MB): parse 1.06 s, elaborate 0.50 s, reason 0.28 s, "
+             "front end 1.84 s (4.3 MB/s), 229 MB peak; target <= 0.1 s (>= 80 MB/s), <= 100 MB\n\n");
+  fmt::print("{:>6} {:>6} {:>9} {:>8} {:>9} {:>8} {:>9} {:>8} {:>9} {:>8} {:>9} {:>9}\n", "N", "MB", "parse s", "MB/s",
+             "elab. s", "MB/s", "reason s", "MB/s", "total s", "MB/s", "peak MiB", "KB MiB");
+  int failures = 0;
+  for (int n : sizes) {
+    std::optional<Measurement> best;
+    for (int r = 0; r < repeats; ++r) {
+      auto m = measure_in_child({n, bench::KnowledgeMode::forgotten, false});
+      if (!m) {
+        ++failures;
+        break;
+      }
+      auto total = [](const Measurement& x) { return x.parse_seconds + x.elaborate_seconds + x.reason_seconds; };
+      if (!best || total(*m) < total(*best)) best = m;
+    }
+    if (!best) {
+      fmt::print("{:>6}  failed\n", n);
+      continue;
+    }
+    const Measurement& m = *best;
+    double total = m.parse_seconds + m.elaborate_seconds + m.reason_seconds;
+    fmt::print("{:>6} {:>6.2f} {:>9.3f} {:>8} {:>9.3f} {:>8} {:>9.3f} {:>8} {:>9.3f} {:>8} {:>9.1f} {:>9.1f}\n", n,
+               m.megabytes, m.parse_seconds, throughput(m.megabytes, m.parse_seconds), m.elaborate_seconds,
+               throughput(m.megabytes, m.elaborate_seconds), m.reason_seconds,
+               throughput(m.megabytes, m.reason_seconds), total, throughput(m.megabytes, total), m.peak_kib / 1024.0,
+               m.kb_rss_kib / 1024.0);
+  }
+  return failures == 0 ? 0 : 1;
+}
