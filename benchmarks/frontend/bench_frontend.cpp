@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <ctime>
 #include <optional>
 #include <vector>
 
@@ -24,12 +25,25 @@
 namespace {
 
 using namespace tino;
-using clock_type = std::chrono::steady_clock;
+
+// The machine is shared: phases are timed in CPU time of the process (user
+// and system, page faults included), which other load does not inflate.
+struct cpu_clock {
+  using duration = std::chrono::nanoseconds;
+  using time_point = std::chrono::time_point<cpu_clock>;
+  static time_point now() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return time_point(std::chrono::seconds(t.tv_sec) + std::chrono::nanoseconds(t.tv_nsec));
+  }
+};
+using clock_type = cpu_clock;
 
 struct Measurement {
   double megabytes = 0;
   double parse_seconds = 0, elaborate_seconds = 0, reason_seconds = 0;
   long kb_rss_kib = 0;  // RSS with the KB text generated, before the front end
+  long parsed_kib = 0, elaborated_kib = 0;  // peak RSS after parsing, after elaboration
   long peak_kib = 0;
 };
 
@@ -53,8 +67,10 @@ int measure(const bench::BuildingSpec& spec, int out) {
   auto t0 = clock_type::now();
   if (!compilation.parse_text("building.kb", std::move(kb))) return 1;
   auto t1 = clock_type::now();
+  m.parsed_kib = current_peak_kib();
   if (!compilation.elaborate()) return 1;
   auto t2 = clock_type::now();
+  m.elaborated_kib = current_peak_kib();
   if (!compilation.reason()) return 1;
   auto t3 = clock_type::now();
   m.parse_seconds = seconds(t0, t1);
@@ -102,6 +118,7 @@ int main(int argc, char** argv) {
              "front end 1.84 s (4.3 MB/s), 229 MB peak; target <= 0.1 s (>= 80 MB/s), <= 100 MB\n\n");
   fmt::print("{:>6} {:>6} {:>9} {:>8} {:>9} {:>8} {:>9} {:>8} {:>9} {:>8} {:>9} {:>9}\n", "N", "MB", "parse s", "MB/s",
              "elab. s", "MB/s", "reason s", "MB/s", "total s", "MB/s", "peak MiB", "KB MiB");
+  fmt::print("{:>6} {:>6} {:>18} {:>18}\n", "", "", "(peak MiB after)", "(peak MiB after)");
   int failures = 0;
   for (int n : sizes) {
     std::optional<Measurement> best;
@@ -125,6 +142,7 @@ int main(int argc, char** argv) {
                throughput(m.megabytes, m.elaborate_seconds), m.reason_seconds,
                throughput(m.megabytes, m.reason_seconds), total, throughput(m.megabytes, total), m.peak_kib / 1024.0,
                m.kb_rss_kib / 1024.0);
+    fmt::print("{:>6} {:>6} {:>18.1f} {:>18.1f}\n", "", "", m.parsed_kib / 1024.0, m.elaborated_kib / 1024.0);
   }
   return failures == 0 ? 0 : 1;
 }

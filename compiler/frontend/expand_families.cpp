@@ -1,5 +1,7 @@
 #include "frontend/expand_families.hpp"
 
+#include <algorithm>
+
 #include <fmt/format.h>
 #include <map>
 #include <set>
@@ -80,11 +82,28 @@ class Expander {
         expand_family(family->get(), bindings, out);
       } else if (auto* include = boost::get<ast::Include>(&statement.get()); include && !bindings.empty()) {
         report_once(include->loc, "`include` is not allowed inside a family", expansion);
+      } else if (bindings.empty()) {
+        // Outside any family each statement is used once: moved, not copied.
+        if (substitute(statement, bindings, expansion)) out.push_back(std::move(statement));
       } else {
         ast::Statement copy = statement;
         if (substitute(copy, bindings, expansion)) out.push_back(std::move(copy));
       }
     }
+  }
+
+  // A list without families (large generated KBs usually are): only `$X`
+  // outside a family to report, done in place instead of into a second list
+  // of statements the size of the first.
+  std::vector<ast::Statement> check_in_place(std::vector<ast::Statement> statements) {
+    auto kept = statements.begin();
+    for (auto it = statements.begin(); it != statements.end(); ++it) {
+      if (!substitute(*it, {}, 0)) continue;
+      if (kept != it) *kept = std::move(*it);
+      ++kept;
+    }
+    statements.erase(kept, statements.end());
+    return statements;
   }
 
  private:
@@ -205,6 +224,7 @@ class Expander {
       void name(ast::Identifier& i) { replace(i, true); }
       void value(ast::Identifier& i) { replace(i, false); }
       void replace(ast::Identifier& i, bool must_be_name) {
+        if (i.text.find('$') == std::string::npos) return;  // nothing to substitute, the usual case
         std::optional<std::string> text = self.substitute_text(i, bindings, expansion, must_be_name);
         if (text) {
           i.text = std::move(*text);
@@ -237,7 +257,12 @@ class Expander {
 std::vector<ast::Statement> expand_families(std::vector<ast::Statement> statements, SourceManager& sources,
                                             DiagnosticEngine& diagnostics) {
   Expander expander(sources, diagnostics);
+  const bool has_family = std::any_of(statements.begin(), statements.end(), [](const ast::Statement& s) {
+    return boost::get<ast::x3::forward_ast<ast::Family>>(&s.get()) != nullptr;
+  });
+  if (!has_family) return expander.check_in_place(std::move(statements));
   std::vector<ast::Statement> out;
+  out.reserve(statements.size());
   expander.expand_list(statements, {}, 0, out);
   return out;
 }

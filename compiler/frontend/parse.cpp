@@ -1,5 +1,6 @@
 #include "frontend/parse.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
@@ -44,6 +45,10 @@ void with_parse_context(FileId file, const SourceManager& sources, DiagnosticEng
 std::vector<ast::Statement> parse_statements(FileId file, const SourceManager& sources,
                                              DiagnosticEngine& diagnostics) {
   std::vector<ast::Statement> statements;
+  // Every statement ends with `;`: one allocation instead of the doublings of a
+  // vector of large variants (the AST of an 8 MB KB is tens of MB).
+  std::string_view text = sources.file(file).text();
+  statements.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), ';')));
   with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
     char const* first = state.start;
     // Statement lists catch their own syntax errors; nothing escapes here.
@@ -91,6 +96,15 @@ class KbReader {
     chain_.push_back({identity, sources_.file(file).path(), file});
     std::vector<ast::Statement> statements =
         expand_families(parse_statements(file, sources_, diagnostics_), sources_, diagnostics_);
+    const bool has_include = std::any_of(statements.begin(), statements.end(), [](const ast::Statement& s) {
+      return boost::get<ast::Include>(&s.get()) != nullptr;
+    });
+    if (out.empty() && !has_include) {
+      out = std::move(statements);  // the usual single file: its list is the KB's, not copied
+      chain_.pop_back();
+      return;
+    }
+    out.reserve(out.size() + statements.size());
     for (ast::Statement& statement : statements) {
       if (auto* include = boost::get<ast::Include>(&statement.get())) {
         follow(*include, file, out);

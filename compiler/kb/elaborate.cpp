@@ -26,6 +26,7 @@ class Elaborator {
     }
     if (diagnostics_.has_errors()) return std::nullopt;
     model_.told.resize(model_.concepts.size());
+    model_.rules.reserve(rule_count(kb));
     for (const ast::Statement& statement : kb.statements) define(statement);
     add_sensing_effects();
     if (diagnostics_.has_errors()) return std::nullopt;
@@ -37,6 +38,22 @@ class Elaborator {
 
  private:
   // ---- pass 1: declarations ------------------------------------------------
+
+  // How many rules pass 2 makes, so that the rule list (tens of MB for a
+  // large building) is allocated once instead of doubling.
+  static std::size_t rule_count(const ast::KnowledgeBase& kb) {
+    std::size_t count = 0;
+    for (const ast::Statement& statement : kb.statements) {
+      if (boost::get<ast::Rule>(&statement) != nullptr) {
+        count += 1;
+      } else if (boost::get<ast::SenseRule>(&statement) != nullptr || boost::get<ast::SensingAction>(&statement) != nullptr) {
+        count += 2;  // ∃ₖ of both outcomes; the two effects of the outcomes
+      } else if (const auto* disjunction = boost::get<ast::Disjunction>(&statement)) {
+        count += disjunction->alternatives.size();
+      }
+    }
+    return count;
+  }
 
   static bool is_sensing_action(const ast::Statement& statement) {
     return boost::get<ast::SensingAction>(&statement) != nullptr;
