@@ -9,6 +9,11 @@
 // built first, then the plan. On small buildings the same search without the
 // relevance analysis is run too, and the two must find plans of equal value:
 // the printed ratio is the analysis's speed-up measured in this run.
+// In mode (b) each instance is planned twice: with the FOE expansion of
+// today, which builds both outcome states of every executable sensing, and
+// with the expansion that skips the outcomes of the sensing the relevance
+// analysis rules out (PlannerOptions::build_skipped_outcomes); the two must
+// find the same plan (same actions and branches, same value).
 // --write DIR writes each instance's KB and its FOND PDDL domain and problem
 // (tinoc --emit fond-pddl), so that other planners can be run on them.
 
@@ -40,10 +45,27 @@ struct Run {
   double plan_seconds = 0;    // (whole FOE +) search
   planner::Value value;
   planner::PlannerStats stats;
+  std::string outline;  // the plan's actions and branches, without state numbers
   bool limit = false;
 };
 
-std::optional<Run> run(const bench::BuildingSpec& spec, bool whole_foe, bool relevance, std::size_t max_states) {
+// `A; S? (B; SUCCESS) : (FAIL)`: what two plans on differently numbered FOEs
+// have in common when they are the same plan.
+std::string outline(const planner::PlanTree& step, const kb::Model& model) {
+  switch (step.kind) {
+    case planner::PlanTree::Kind::success: return "SUCCESS";
+    case planner::PlanTree::Kind::fail: return "FAIL";
+    case planner::PlanTree::Kind::action:
+      return fmt::format("{}; {}", model.actions[step.action].name, outline(step.next.front(), model));
+    case planner::PlanTree::Kind::sense:
+      return fmt::format("{}? ({}) : ({})", model.actions[step.action].name, outline(step.next[0], model),
+                         outline(step.next[1], model));
+  }
+  return "";
+}
+
+std::optional<Run> run(const bench::BuildingSpec& spec, bool whole_foe, bool relevance, std::size_t max_states,
+                       bool build_skipped_outcomes = true) {
   driver::Compilation compilation;
   auto start = clock_type::now();
   if (!compilation.parse_text("building.kb", bench::office_building_kb(spec)) || !compilation.elaborate() ||
@@ -61,9 +83,15 @@ std::optional<Run> run(const bench::BuildingSpec& spec, bool whole_foe, bool rel
     result.limit = true;
     return result;
   }
-  planner::Planner search(foe, {reasoner.normalize(model.goals.front().alternatives.front())}, worlds, {relevance});
-  if (!search.plan(0, result.value)) result.limit = true;
+  planner::Planner search(foe, {reasoner.normalize(model.goals.front().alternatives.front())}, worlds,
+                          {relevance, build_skipped_outcomes});
+  auto plan = search.plan(0, result.value);
   result.plan_seconds = seconds_since(start);
+  if (plan) {
+    result.outline = outline(*plan, model);
+  } else {
+    result.limit = true;
+  }
   result.stats = search.stats();
   return result;
 }
@@ -162,7 +190,22 @@ int main(int argc, char** argv) {
         ++failures;
         continue;
       }
-      print_row(spec, *pruned, n <= exhaustive_up_to ? compare_exhaustive(spec, false, *pruned) : "");
+      std::string notes = n <= exhaustive_up_to ? compare_exhaustive(spec, false, *pruned) + "; " : std::string();
+      auto skipping = run(spec, false, true, max_states, /*build_skipped_outcomes=*/false);
+      if (!skipping || skipping->limit) {
+        notes += "expansion skipping irrelevant outcomes: failed";
+        ++failures;
+      } else {
+        bool same = same_value(skipping->value, pruned->value) && skipping->outline == pruned->outline;
+        if (!same) ++failures;
+        notes += fmt::format("skipping irrelevant outcomes: {} FOE states ({:.0f} %), {:.2f} ms (x{:.2f}), {}",
+                             skipping->stats.foe_states,
+                             100.0 * static_cast<double>(skipping->stats.foe_states) /
+                                 static_cast<double>(pruned->stats.foe_states),
+                             skipping->plan_seconds * 1e3, pruned->plan_seconds / skipping->plan_seconds,
+                             same ? "same plan" : "DIFFERENT PLAN");
+      }
+      print_row(spec, *pruned, notes);
     }
   }
 

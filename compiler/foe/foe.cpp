@@ -50,6 +50,7 @@ bool Foe::expand(StateId id) {
       roles.push_back(role);
       continue;
     }
+    if (!skipped_sensing_.empty() && skipped_sensing_[*r.action]) continue;
     const kb::Action& action = model.actions[*r.action];
     const reasoner::NormalForm& known = reasoner_.store().get(states_[id].knowledge.description);
     if (known.contains(action.proposition) || known.contains(action.negation)) continue;

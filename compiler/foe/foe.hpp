@@ -63,6 +63,10 @@ class Foe {
   // Creates the successors of `id` if it has none yet. False when the FOE
   // reached a clash or the state limit (see problem()).
   bool expand(StateId id);
+  // Sensing actions (by action id) whose outcomes expand() does not build:
+  // a planner that never tries them builds fewer states (PlannerOptions).
+  // An FOE so restricted is the planner's, not the KB's whole FOE.
+  void skip_outcomes_of(std::vector<bool> sensing_actions) { skipped_sensing_ = std::move(sensing_actions); }
   // Expands every state reachable from init. `seed` drives ExpansionOrder::random.
   bool build_all(ExpansionOrder order = ExpansionOrder::breadth_first, std::uint64_t seed = 0);
   // Every reachable state is built and expanded (build_all() succeeded).
@@ -84,6 +88,7 @@ class Foe {
   std::size_t edge_count_ = 0;
   std::optional<Problem> problem_;
   bool complete_ = false;
+  std::vector<bool> skipped_sensing_;  // by action id; empty: none
 };
 
 }  // namespace tino::foe

@@ -49,6 +49,15 @@ Planner::Planner(foe::Foe& foe, std::vector<reasoner::NfId> goals, const WorldMo
     if (relevance(worlds.concept_of(p)) || relevance(worlds.negation_of(p))) relevant_component[worlds.component_of(p)] = true;
   }
   for (PropositionId p = 0; p < worlds.size(); ++p) relevant_proposition_[p] = relevant_component[worlds.component_of(p)];
+  if (options.build_skipped_outcomes) return;
+  std::vector<bool> skipped(model.actions.size(), false);
+  for (kb::ActionId a = 0; a < model.actions.size(); ++a) {
+    const kb::Action& action = model.actions[a];
+    if (action.kind != kb::ActionKind::sensing) continue;
+    auto p = proposition_of_concept_[action.proposition];
+    skipped[a] = p && !relevant_proposition_[*p];
+  }
+  foe.skip_outcomes_of(std::move(skipped));
 }
 
 PlannerStats Planner::stats() const {

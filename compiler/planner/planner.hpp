@@ -56,6 +56,10 @@ struct PlannerStats {
 struct PlannerOptions {
   // Off only to check the analysis against the exhaustive search.
   bool skip_irrelevant_sensing = true;
+  // Off: the FOE does not build the outcome states of the sensing the search
+  // skips (about half the states of the benchmark's buildings). The FOE is
+  // then the planner's own, not one to show or to plan other goals on.
+  bool build_skipped_outcomes = true;
 };
 
 class Planner {
