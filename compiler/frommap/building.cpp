@@ -6,7 +6,7 @@
 #include <cmath>
 #include <limits>
 
-#include "kb/syntax_errors.hpp"
+#include "grammars/kb/syntax_errors.hpp"
 
 namespace tino::frommap {
 
@@ -67,7 +67,7 @@ bool is_kb_name(std::string_view text) {
   const auto start = [](char c) { return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_'; };
   if (text.empty() || !start(text.front())) return false;
   const bool chars = std::all_of(text.begin(), text.end(), [&](char c) { return start(c) || (c >= '0' && c <= '9'); });
-  return chars && !kb::is_reserved_word(text);
+  return chars && !grammar::is_reserved_word(text);
 }
 
 std::string metres(double mm) { return fmt::format("{:.2f} m", mm / 1000); }

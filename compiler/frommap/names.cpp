@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "kb/syntax_errors.hpp"
+#include "grammars/kb/syntax_errors.hpp"
 
 namespace tino::frommap {
 
@@ -20,7 +20,7 @@ Scheme::Scheme(std::string word, std::string letter, const std::vector<std::stri
   numbered_ = !labels.empty() && std::all_of(labels.begin(), labels.end(), [&](const std::string& label) {
     if (label.size() <= word_.size() || label.compare(0, word_.size(), word_) != 0) return false;
     const std::string_view rest = std::string_view(label).substr(word_.size());
-    return std::all_of(rest.begin(), rest.end(), is_name_char) && !kb::is_reserved_word(rest);
+    return std::all_of(rest.begin(), rest.end(), is_name_char) && !grammar::is_reserved_word(rest);
   });
 }
 

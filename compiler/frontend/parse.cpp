@@ -12,8 +12,8 @@
 #include <sstream>
 
 #include "frontend/expand_families.hpp"
-#include "kb/kb_grammar.hpp"
-#include "kb/syntax_errors.hpp"
+#include "grammars/kb/kb_grammar.hpp"
+#include "grammars/kb/syntax_errors.hpp"
 
 namespace tino {
 namespace {
@@ -25,16 +25,16 @@ namespace x3 = boost::spirit::x3;
 template <typename Parse>
 void with_parse_context(FileId file, const SourceManager& sources, DiagnosticEngine& diagnostics, Parse parse) {
   std::string_view text = sources.file(file).text();
-  kb::ParseState state{sources, diagnostics, file, text.data(), text.data() + text.size()};
+  grammar::ParseState state{sources, diagnostics, file, text.data(), text.data() + text.size()};
   // Offsets stay relative to the file's first byte; a UTF-8 byte order mark
   // (some editors write one) is skipped.
   state.start = text.starts_with("\xEF\xBB\xBF") ? state.begin + 3 : state.begin;
-  kb::skipper_parser skipper;
+  grammar::skipper_parser skipper;
   skipper.state = &state;
-  const kb::skipper_parser& const_skipper = skipper;
+  const grammar::skipper_parser& const_skipper = skipper;
   auto const skipper_context = x3::make_context<x3::skipper_tag>(const_skipper);
-  auto const context = x3::make_context<kb::parse_state_tag>(state, skipper_context);
-  static_assert(std::is_same_v<std::remove_cv_t<decltype(context)>, kb::context_type>);
+  auto const context = x3::make_context<grammar::parse_state_tag>(state, skipper_context);
+  static_assert(std::is_same_v<std::remove_cv_t<decltype(context)>, grammar::context_type>);
   parse(state, context);
   if (state.unterminated_comment != nullptr) {
     diagnostics.error("unterminated comment: `/*` without `*/`",
@@ -49,10 +49,10 @@ std::vector<ast::Statement> parse_statements(FileId file, const SourceManager& s
   // vector of large variants (the AST of an 8 MB KB is tens of MB).
   std::string_view text = sources.file(file).text();
   statements.reserve(static_cast<std::size_t>(std::count(text.begin(), text.end(), ';')));
-  with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
+  with_parse_context(file, sources, diagnostics, [&](grammar::ParseState& state, const grammar::context_type& context) {
     char const* first = state.start;
     // Statement lists catch their own syntax errors; nothing escapes here.
-    kb::grammar::knowledge_base.parse(first, state.end, context, x3::unused, statements);
+    grammar::rules::knowledge_base.parse(first, state.end, context, x3::unused, statements);
   });
   return statements;
 }
@@ -199,22 +199,22 @@ std::optional<Attribute> parse_whole_text(const Rule& rule, std::string_view wha
   FileId file = sources.add(std::move(origin), std::move(text));
   const std::size_t errors_before = diagnostics.error_count();
   std::optional<Attribute> result;
-  with_parse_context(file, sources, diagnostics, [&](kb::ParseState& state, const kb::context_type& context) {
+  with_parse_context(file, sources, diagnostics, [&](grammar::ParseState& state, const grammar::context_type& context) {
     char const* first = state.start;
     Attribute attribute;
     try {
       if (!rule.parse(first, state.end, context, x3::unused, attribute)) {
-        kb::report_expected(state, first, what);
+        grammar::report_expected(state, first, what);
         return;
       }
       x3::skip_over(first, state.end, context);
       if (first != state.end) {
-        kb::report_expected(state, first, fmt::format("!unexpected `{{next}}` after the {}", what.substr(what.find(' ') + 1)));
+        grammar::report_expected(state, first, fmt::format("!unexpected `{{next}}` after the {}", what.substr(what.find(' ') + 1)));
         return;
       }
       result = std::move(attribute);
     } catch (const x3::expectation_failure<char const*>& failure) {
-      kb::report_expected(state, failure.where(), failure.which());
+      grammar::report_expected(state, failure.where(), failure.which());
     }
   });
   if (diagnostics.error_count() != errors_before) result.reset();  // e.g. a number out of range, reported by the grammar
@@ -225,14 +225,14 @@ std::optional<Attribute> parse_whole_text(const Rule& rule, std::string_view wha
 
 std::optional<ast::Conjunction> parse_concept_text(std::string origin, std::string text, SourceManager& sources,
                                                    DiagnosticEngine& diagnostics) {
-  return parse_whole_text<decltype(kb::grammar::concept_expression), ast::Conjunction>(
-      kb::grammar::concept_expression, "a concept expression", std::move(origin), std::move(text), sources, diagnostics);
+  return parse_whole_text<decltype(grammar::rules::concept_expression), ast::Conjunction>(
+      grammar::rules::concept_expression, "a concept expression", std::move(origin), std::move(text), sources, diagnostics);
 }
 
 std::optional<std::vector<ast::Conjunction>> parse_goal_text(std::string origin, std::string text, SourceManager& sources,
                                                              DiagnosticEngine& diagnostics) {
-  return parse_whole_text<decltype(kb::grammar::goal_expression), std::vector<ast::Conjunction>>(
-      kb::grammar::goal_expression, "a goal", std::move(origin), std::move(text), sources, diagnostics);
+  return parse_whole_text<decltype(grammar::rules::goal_expression), std::vector<ast::Conjunction>>(
+      grammar::rules::goal_expression, "a goal", std::move(origin), std::move(text), sources, diagnostics);
 }
 
 }  // namespace tino

@@ -5,5 +5,5 @@ add_library(tino_kb_grammar
   concept_grammar.cpp
   statement_grammar.cpp
   syntax_errors.cpp)
-target_include_directories(tino_kb_grammar PUBLIC ${PROJECT_SOURCE_DIR}/grammars)
+target_include_directories(tino_kb_grammar PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(tino_kb_grammar PUBLIC tino_ast tino_diagnostics fmt::fmt)

@@ -5,9 +5,9 @@
 // conjunctions are flattened into the enclosing one, so after parsing a
 // Term never holds a Conjunction.
 
-#include "kb/tokens_def.hpp"
+#include "grammars/kb/tokens_def.hpp"
 
-namespace tino::kb::grammar {
+namespace tino::grammar::rules {
 
 struct term_id;
 struct terms_id;
@@ -127,4 +127,4 @@ auto const goal_term_def = locate[term[push_term]];
 BOOST_SPIRIT_DEFINE(concept_expression, terms, term, top, fills, kappa, notknown, all, filler, parenthesized,
                     goal_expression, goal_conjunction, goal_factor, goal_term)
 
-}  // namespace tino::kb::grammar
+}  // namespace tino::grammar::rules

@@ -7,10 +7,10 @@
 #include <boost/spirit/home/x3/core/skip_over.hpp>
 #include <boost/spirit/home/x3/support/context.hpp>
 
-#include "kb/parse_state.hpp"
-#include "kb/skipper.hpp"
+#include "grammars/kb/parse_state.hpp"
+#include "grammars/kb/skipper.hpp"
 
-namespace tino::kb {
+namespace tino::grammar {
 
 namespace x3 = boost::spirit::x3;
 
@@ -19,4 +19,4 @@ using iterator_type = char const*;
 using phrase_context_type = x3::context<x3::skipper_tag, skipper_parser const, x3::unused_type>;
 using context_type = x3::context<parse_state_tag, ParseState, phrase_context_type>;
 
-}  // namespace tino::kb
+}  // namespace tino::grammar

@@ -3,17 +3,19 @@
 // goal (conjunctions joined by `⊔`, as the alternatives of its disjunctive
 // normal form), and a whole knowledge base (a list of statements, with recovery after syntax
 // errors). Both are instantiated once, in concept_grammar.cpp and
-// statement_grammar.cpp, for kb::iterator_type and kb::context_type.
+// statement_grammar.cpp, for grammar::iterator_type and grammar::context_type. The grammar lives in
+// tino::grammar (its rules in tino::grammar::rules), apart from tino::kb, the
+// KB model that elaboration makes (compiler/kb).
 
 #include <boost/spirit/home/x3.hpp>
 #include <vector>
 
 #include "frontend/ast.hpp"
-#include "kb/config.hpp"
+#include "grammars/kb/config.hpp"
 
-namespace tino::kb {
+namespace tino::grammar {
 
-namespace grammar {
+namespace rules {
 
 struct concept_expression_id;
 struct goal_expression_id;
@@ -30,5 +32,5 @@ knowledge_base_type const knowledge_base = "a statement";
 
 BOOST_SPIRIT_DECLARE(concept_expression_type, goal_expression_type, knowledge_base_type)
 
-}  // namespace grammar
-}  // namespace tino::kb
+}  // namespace rules
+}  // namespace tino::grammar

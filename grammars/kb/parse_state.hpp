@@ -9,7 +9,7 @@
 #include "frontend/diagnostics.hpp"
 #include "frontend/source.hpp"
 
-namespace tino::kb {
+namespace tino::grammar {
 
 struct parse_state_tag;
 
@@ -33,4 +33,4 @@ struct ParseState {
   }
 };
 
-}  // namespace tino::kb
+}  // namespace tino::grammar

@@ -7,9 +7,9 @@
 #include <boost/spirit/home/x3/core/parser.hpp>
 #include <boost/spirit/home/x3/support/unused.hpp>
 
-#include "kb/parse_state.hpp"
+#include "grammars/kb/parse_state.hpp"
 
-namespace tino::kb {
+namespace tino::grammar {
 
 namespace x3 = boost::spirit::x3;
 
@@ -46,4 +46,4 @@ struct skipper_parser : x3::parser<skipper_parser> {
   }
 };
 
-}  // namespace tino::kb
+}  // namespace tino::grammar

@@ -2,7 +2,7 @@
 // Statements of the KB language, each ending with `;`, and statement lists
 // that recover from syntax errors. Concept expressions come from
 // concept_grammar.cpp through the declared `concept_expression` rule: call
-// it only where the context is kb::context_type (not inside named() or
+// it only where the context is grammar::context_type (not inside named() or
 // lexeme[]), or the link fails.
 //
 // Statement forms are tried in this order: the keyword statements (their
@@ -13,10 +13,10 @@
 // a definition (`A ≐ C`), and last a catch-all that explains what is wrong
 // with a concept expression that none of them accepted.
 
-#include "kb/syntax_errors.hpp"
-#include "kb/tokens_def.hpp"
+#include "grammars/kb/syntax_errors.hpp"
+#include "grammars/kb/tokens_def.hpp"
 
-namespace tino::kb::grammar {
+namespace tino::grammar::rules {
 
 auto const& conjunction = concept_expression;
 
@@ -281,4 +281,4 @@ BOOST_SPIRIT_DEFINE(concept_names, disjoint_names, role_names, persisting_names,
                     row, rows, family_decl, alternatives, disjunction_stmt, specialization_stmt,
                     definition_stmt, rule_stmt, bad_left_side, statement, knowledge_base)
 
-}  // namespace tino::kb::grammar
+}  // namespace tino::grammar::rules

@@ -1,4 +1,4 @@
-#include "kb/syntax_errors.hpp"
+#include "grammars/kb/syntax_errors.hpp"
 
 #include <algorithm>
 #include <array>
@@ -9,7 +9,7 @@
 
 #include "frontend/snippet.hpp"
 
-namespace tino::kb {
+namespace tino::grammar {
 namespace {
 
 bool is_ident_char(char c) {
@@ -313,4 +313,4 @@ char const* recovery_point(char const* from, char const* end) {
   return end;
 }
 
-}  // namespace tino::kb
+}  // namespace tino::grammar

@@ -6,9 +6,9 @@
 #include <string>
 #include <string_view>
 
-#include "kb/parse_state.hpp"
+#include "grammars/kb/parse_state.hpp"
 
-namespace tino::kb {
+namespace tino::grammar {
 
 // An expectation point failed at `where` (X3 expectation_failure); `which`
 // is the name of the rule that was expected, e.g. "`;` after the statement"
@@ -33,4 +33,4 @@ char const* recovery_point(char const* from, char const* end);
 // word operators).
 bool is_reserved_word(std::string_view word);
 
-}  // namespace tino::kb
+}  // namespace tino::grammar

@@ -10,10 +10,10 @@
 #include <fmt/format.h>
 #include <type_traits>
 
-#include "kb/ast_adapted.hpp"
-#include "kb/kb_grammar.hpp"
+#include "grammars/kb/ast_adapted.hpp"
+#include "grammars/kb/kb_grammar.hpp"
 
-namespace tino::kb::grammar {
+namespace tino::grammar::rules {
 
 using x3::_attr;
 using x3::_val;
@@ -97,7 +97,7 @@ auto named(char const* name, Parser const& parser) {
   return x3::rule<named_id, Attribute>{name} = x3::as_parser(parser);
 }
 
-}  // namespace tino::kb::grammar
+}  // namespace tino::grammar::rules
 
 // An expectation failure names what was expected by X3's what(); make the
 // wrappers the grammar puts around named rules (semantic actions, locate,
@@ -109,20 +109,20 @@ struct get_info<action<Subject, Action>> {
   std::string operator()(action<Subject, Action> const& p) const { return what(p.subject); }
 };
 template <typename Subject>
-struct get_info<tino::kb::grammar::locate_directive<Subject>> {
+struct get_info<tino::grammar::rules::locate_directive<Subject>> {
   using result_type = std::string;
-  std::string operator()(tino::kb::grammar::locate_directive<Subject> const& p) const { return what(p.subject); }
+  std::string operator()(tino::grammar::rules::locate_directive<Subject> const& p) const { return what(p.subject); }
 };
 template <typename Subject>
-struct get_info<tino::kb::grammar::nesting_guard_directive<Subject>> {
+struct get_info<tino::grammar::rules::nesting_guard_directive<Subject>> {
   using result_type = std::string;
-  std::string operator()(tino::kb::grammar::nesting_guard_directive<Subject> const& p) const {
+  std::string operator()(tino::grammar::rules::nesting_guard_directive<Subject> const& p) const {
     return what(p.subject);
   }
 };
 }  // namespace boost::spirit::x3
 
-namespace tino::kb::grammar {
+namespace tino::grammar::rules {
 
 // ---- characters and words ---------------------------------------------------
 
@@ -220,4 +220,4 @@ auto const kappa_op = lit("∃ₖ") | lexeme[lit("∃_K") >> !ident_char] | kw("
 auto const fills_op = lit("∃") | kw("exists");
 auto const notknown_op = lit("notₖ") | kw("not_K") | kw("notknown");
 
-}  // namespace tino::kb::grammar
+}  // namespace tino::grammar::rules
