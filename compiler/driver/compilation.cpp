@@ -3,7 +3,12 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
 
+#include "foe/foe_reader.hpp"
 #include "frontend/parse.hpp"
 #include "kb/elaborate.hpp"
 
@@ -105,6 +110,30 @@ foe::Foe& Compilation::foe_from(const kb::Expr& init, std::size_t max_states) {
   PhaseTimer timer(*this, "foe");
   foes_.emplace_back(root, std::make_unique<foe::Foe>(*reasoner_, reasoner_->store().get(root), max_states));
   return *foes_.back().second;
+}
+
+bool Compilation::load_foe(const std::string& path, const kb::Expr& init) {
+  PhaseTimer timer(*this, "foe");
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream text;
+  text << in.rdbuf();
+  if (!in || in.bad()) {
+    diagnostics_->error(fmt::format("cannot open the FOE file `{}`: {}", path, std::strerror(errno)));
+    return false;
+  }
+  FileId file = sources_->add(path, std::move(text).str());
+  std::unique_ptr<foe::Foe> saved = foe::read_foe_json(file, *sources_, *diagnostics_, *reasoner_);
+  if (!saved) return false;
+  reasoner::NfId root = reasoner_->normalize(init);
+  if (saved->state(0).knowledge.description != reasoner_->close_state(reasoner_->store().get(root)).description) {
+    diagnostics_->error(fmt::format("the FOE in `{}` starts from another initial state than `{}`", path,
+                                    kb::to_string(*model_, init)),
+                        init.loc)
+        .help("plan with the initial state the FOE was written for (--init), or write the FOE again with --json");
+    return false;
+  }
+  foes_.emplace_back(root, std::move(saved));
+  return true;
 }
 
 std::vector<const foe::Foe*> Compilation::foes() const {

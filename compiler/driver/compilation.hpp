@@ -51,6 +51,10 @@ class Compilation {
   // Makes foe_from(init) the current FOE (the KB's init unless overridden);
   // `build_whole` expands all of it. Reports a clash or the state limit.
   bool make_foe(const std::optional<kb::Expr>& init_override, bool build_whole, std::size_t max_states);
+  // Reads a saved FOE (the JSON of `tinoc --json`, foe/foe_reader.hpp) and
+  // makes it the FOE from `init`, in place of building one: planning from
+  // `init` then runs on the saved states. The file must start from `init`.
+  bool load_foe(const std::string& path, const kb::Expr& init);
   // Warnings that need the whole FOE: actions it never uses.
   void warn_unused_actions();
 

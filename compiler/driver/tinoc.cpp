@@ -35,6 +35,7 @@ struct Options {
   std::string init;
   std::string dot_path;
   std::string json_path;
+  std::string from_foe;
   std::string output_dir;
   std::string depfile_path;
   std::vector<std::string> emit;
@@ -184,6 +185,14 @@ int run(const Options& options) {
     if (!init) return finish(compilation);
   }
   if (init && !compilation.check_initial_state(*init)) return finish(compilation);
+  if (!options.from_foe.empty()) {
+    if (!init) {
+      compilation.diagnostics().error("--from-foe replays the FOE from the initial state, but the KB has no `init`")
+          .help("write `init C;` in the KB, or pass --init C");
+      return finish(compilation);
+    }
+    if (!compilation.load_foe(options.from_foe, *init)) return finish(compilation);
+  }
   auto requests = goal_requests(compilation, options);
   if (!requests) return finish(compilation);
   // The whole FOE is built only to be shown (or counted when there is no
@@ -271,6 +280,8 @@ void add_options(CLI::App& app, Options& options) {
   app.add_flag("--validate", options.validate, "print each plan's outcome and cost in every consistent world");
   app.add_option("--dot", options.dot_path, "write the FOE as Graphviz DOT to FILE (- for standard output)");
   app.add_option("--json", options.json_path, "write the FOE as JSON to FILE (- for standard output)");
+  app.add_option("--from-foe", options.from_foe,
+                 "plan on the FOE saved in FILE (by --json) instead of building it; it must be of this KB and init");
   app.add_flag("--stats", options.stats, "print counts and the time of each phase");
   app.add_flag("--check", options.check, "parse and reason only");
   app.add_option("--max-states", options.max_states, "stop with an error when the FOE grows past N states")

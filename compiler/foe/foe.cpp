@@ -15,6 +15,16 @@ Foe::Foe(reasoner::Reasoner& reasoner, reasoner::NormalForm init_seed, std::size
   states_.push_back(State{std::move(init), {}, false, 0, 0, 0});
 }
 
+Foe::Foe(reasoner::Reasoner& reasoner, std::vector<State> saved_states)
+    : reasoner_(reasoner), max_states_(std::max(default_max_states, saved_states.size())), states_(std::move(saved_states)) {
+  complete_ = true;
+  for (StateId id = 0; id < states_.size(); ++id) {
+    by_description_.emplace(states_[id].knowledge.description, id);
+    edge_count_ += states_[id].edges.size();
+    complete_ = complete_ && states_[id].expanded;
+  }
+}
+
 std::string Foe::state_name(StateId id) { return id == 0 ? "init" : fmt::format("s{}", id); }
 
 std::optional<StateId> Foe::intern_state(reasoner::NormalForm seed, StateId parent, RoleId via) {

@@ -53,6 +53,9 @@ class Foe {
   static constexpr std::size_t default_max_states = 2'000'000;
 
   Foe(reasoner::Reasoner& reasoner, reasoner::NormalForm init_seed, std::size_t max_states = default_max_states);
+  // An FOE read back from its JSON (foe_reader.hpp): the states as they were
+  // saved, state 0 the initial state, each with a distinct description.
+  Foe(reasoner::Reasoner& reasoner, std::vector<State> saved_states);
 
   const State& state(StateId id) const { return states_[id]; }
   std::size_t size() const { return states_.size(); }
