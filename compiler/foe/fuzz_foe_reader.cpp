@@ -36,13 +36,13 @@ init Corridor1;
 goal Room12;
 )";
 
+// Compiled once: every input is read against the same KB.
 tino::driver::Compilation& compiled_kb() {
-  static tino::driver::Compilation* compilation = [] {
-    auto* c = new tino::driver::Compilation();  // lives as long as the fuzzer
-    if (!c->parse_text("two-doors.kb", two_doors) || !c->elaborate() || !c->reason()) __builtin_trap();
-    return c;
-  }();
-  return *compilation;
+  static tino::driver::Compilation compilation;
+  static const bool compiled =
+      compilation.parse_text("two-doors.kb", two_doors) && compilation.elaborate() && compilation.reason();
+  if (!compiled) __builtin_trap();
+  return compilation;
 }
 
 }  // namespace
