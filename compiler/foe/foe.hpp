@@ -53,6 +53,9 @@ class Foe {
   static constexpr std::size_t default_max_states = 2'000'000;
 
   Foe(reasoner::Reasoner& reasoner, reasoner::NormalForm init_seed, std::size_t max_states = default_max_states);
+  // An FOE read back from its JSON (foe_reader.hpp): the states as they were
+  // saved, state 0 the initial state, each with a distinct description.
+  Foe(reasoner::Reasoner& reasoner, std::vector<State> saved_states);
 
   const State& state(StateId id) const { return states_[id]; }
   std::size_t size() const { return states_.size(); }
@@ -63,6 +66,10 @@ class Foe {
   // Creates the successors of `id` if it has none yet. False when the FOE
   // reached a clash or the state limit (see problem()).
   bool expand(StateId id);
+  // Sensing actions (by action id) whose outcomes expand() does not build:
+  // a planner that never tries them builds fewer states (PlannerOptions).
+  // An FOE so restricted is the planner's, not the KB's whole FOE.
+  void skip_outcomes_of(std::vector<bool> sensing_actions) { skipped_sensing_ = std::move(sensing_actions); }
   // Expands every state reachable from init. `seed` drives ExpansionOrder::random.
   bool build_all(ExpansionOrder order = ExpansionOrder::breadth_first, std::uint64_t seed = 0);
   // Every reachable state is built and expanded (build_all() succeeded).
@@ -84,6 +91,7 @@ class Foe {
   std::size_t edge_count_ = 0;
   std::optional<Problem> problem_;
   bool complete_ = false;
+  std::vector<bool> skipped_sensing_;  // by action id; empty: none
 };
 
 }  // namespace tino::foe
