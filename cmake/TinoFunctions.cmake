@@ -42,9 +42,11 @@ function(tino_add_activities target)
   set(header "${dir}/${identifier}_activities.hpp")
   set(source "${dir}/${identifier}_activities.cpp")
   set(plans "${dir}/${kb_name}_plans.json")
+  # The KB and its tasks, for replanning on board (docs/replanning.md).
+  set(knowledge "${dir}/${identifier}_knowledge.cpp")
   set(depfile "${dir}/${target}.d")
 
-  set(arguments ${kbs} -o "${dir}" --depfile "${depfile}")
+  set(arguments ${kbs} -o "${dir}" --depfile "${depfile}" --emit knowledge)
   foreach(goal IN LISTS A_GOALS)
     list(APPEND arguments --goal "${goal}")
   endforeach()
@@ -73,13 +75,13 @@ function(tino_add_activities target)
   list(APPEND arguments ${A_OPTIONS})
 
   add_custom_command(
-    OUTPUT "${header}" "${source}" "${plans}"
+    OUTPUT "${header}" "${source}" "${plans}" "${knowledge}"
     COMMAND "$<TARGET_FILE:Tino::tinoc>" ${arguments}
     DEPENDS "$<TARGET_FILE:Tino::tinoc>" ${kbs} ${manifest_dependencies}
     DEPFILE "${depfile}"
     COMMENT "tinoc ${kb_name}: plans and activities for ${target}"
     VERBATIM)
-  add_library(${target} STATIC "${source}" "${header}")
+  add_library(${target} STATIC "${source}" "${header}" "${knowledge}")
   target_include_directories(${target} PUBLIC "${dir}")
   target_link_libraries(${target} PUBLIC Tino::activity)
   set_target_properties(${target} PROPERTIES
@@ -151,7 +153,8 @@ function(tino_add_robot executable)
       message(FATAL_ERROR "tino_add_robot(${executable}): ${activities} was not made by tino_add_activities")
     endif()
     string(APPEND includes "#include \"${header}\"\n")
-    string(APPEND kbs "  program.kbs.push_back({\"${kb}\", &${namespace}::activities});\n")
+    string(APPEND includes "namespace ${namespace} { const char* knowledge(); }\n")
+    string(APPEND kbs "  program.kbs.push_back({\"${kb}\", &${namespace}::activities, &${namespace}::knowledge});\n")
   endforeach()
   set(declarations "")
   set(libraries "")

@@ -16,6 +16,8 @@ set(tino_exported_libraries
   tino_behaviors behaviors
   tino_localisation localisation
   tino_robot_runtime robot_runtime
+  tino_knowledge knowledge
+  tino_replan replan
   tino_robot_program robot_program)
 set(tino_exported_programs tinoc tino-sim tino-drive tino-robot)
 
@@ -35,7 +37,7 @@ install(TARGETS ${tino_export_targets} ${tino_exported_programs} EXPORT TinoTarg
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The headers keep their part folders (`#include "activity/activity.hpp"`).
-foreach(part activity executor map pioneer behaviors localisation robot)
+foreach(part activity executor map pioneer behaviors localisation robot knowledge replan)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/${part} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tino
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

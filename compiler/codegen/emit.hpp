@@ -10,6 +10,7 @@
 // that names what is wrong.
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "plan/plan.hpp"
@@ -44,5 +45,17 @@ std::string emit_plan_json(const std::vector<plan::ConditionalPlan>& plans);
 // sensing action followed by its two branches, each branch ending in SUCCESS
 // or FAIL.
 std::string render_plan_listing(const plan::ConditionalPlan& plan);
+
+// `--emit knowledge`: one source defining `const char* knowledge()` in
+// tino::generated::<kb>, the JSON document (format "tino-knowledge") an
+// on-robot program plans from (docs/replanning.md): the KB as canonical
+// source (`kb_source`), the plan policy, and each plan's activity, goal and
+// initial state.
+struct GeneratedKnowledge {
+  std::string source_name;  // "<kb>_knowledge.cpp"
+  std::string source_text;
+};
+GeneratedKnowledge emit_knowledge(const std::string& kb_source, const std::vector<plan::ConditionalPlan>& plans,
+                                  std::string_view policy);
 
 }  // namespace tino::codegen

@@ -136,6 +136,10 @@ bool add_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const Opt
       files.add(kb_name + ".colbert", codegen::emit_colbert(plans));
     } else if (kind == "plan-dot") {
       for (const plan::ConditionalPlan& p : plans) files.add(fmt::format("{}_{}.plan.dot", kb_name, p.goal_name), codegen::emit_plan_dot(p));
+    } else if (kind == "knowledge") {
+      const codegen::GeneratedKnowledge knowledge = codegen::emit_knowledge(
+          ast::to_source(compilation.ast()), plans, options.strong ? "strong" : options.weak ? "weak" : "best");
+      files.add(knowledge.source_name, knowledge.source_text);
     } else if (kind == "json") {
       // always written
     } else if (kind == "fond-pddl") {
@@ -265,8 +269,8 @@ void add_options(CLI::App& app, Options& options) {
   app.add_flag("--weak", options.weak, "accept weak plans without a warning")->excludes(strong);
   app.add_option("-o,--output", options.output_dir, "directory for the generated files (default generated/<kb name>/)");
   app.add_option("--depfile", options.depfile_path, "also write FILE: the generated files' dependencies on every KB file read (Make syntax)");
-  app.add_option("--emit", options.emit, "further outputs: colbert, plan-dot, json, fond-pddl; ast prints the parsed KB and stops")
-      ->check(CLI::IsMember({"colbert", "plan-dot", "json", "fond-pddl", "ast"}))
+  app.add_option("--emit", options.emit, "further outputs: colbert, plan-dot, json, fond-pddl, knowledge; ast prints the parsed KB and stops")
+      ->check(CLI::IsMember({"colbert", "plan-dot", "json", "fond-pddl", "knowledge", "ast"}))
       ->delimiter(',');
   app.add_flag("--validate", options.validate, "print each plan's outcome and cost in every consistent world");
   app.add_option("--dot", options.dot_path, "write the FOE as Graphviz DOT to FILE (- for standard output)");

@@ -31,7 +31,7 @@ std::size_t Planner::KeyHash::operator()(const Key& key) const noexcept {
 }
 
 Planner::Planner(foe::Foe& foe, std::vector<reasoner::NfId> goals, const WorldModel& worlds, PlannerOptions options)
-    : foe_(foe), goals_(std::move(goals)), worlds_(worlds) {
+    : foe_(foe), goals_(std::move(goals)), worlds_(worlds), excluded_(std::move(options.excluded)) {
   const kb::Model& model = foe.reasoner().model();
   proposition_of_concept_.resize(model.concepts.size());
   for (PropositionId p = 0; p < worlds.size(); ++p) {
@@ -56,11 +56,13 @@ PlannerStats Planner::stats() const {
   return {memo_.size(), foe_.size(), worlds_.size(), irrelevant};
 }
 
-std::optional<PlanTree> Planner::plan(foe::StateId start, Value& value) {
-  const Decision* root = solve(start, {});
+std::optional<PlanTree> Planner::plan(foe::StateId start, Value& value) { return plan(start, value, {}); }
+
+std::optional<PlanTree> Planner::plan(foe::StateId start, Value& value, const Observations& observed) {
+  const Decision* root = solve(start, observed);
   if (!root || failed_) return std::nullopt;
   value = root->value;
-  return build(start, {});
+  return build(start, observed);
 }
 
 const Planner::Decision* Planner::solve(foe::StateId start, const Observations& observed) {
@@ -117,6 +119,12 @@ const Planner::Decision* Planner::solve(foe::StateId start, const Observations& 
       const foe::Edge& edge = edges[i];
       const kb::Role& role = model.roles[edge.role];
       const kb::Action& action = model.actions[*role.action];
+      if (std::any_of(excluded_.begin(), excluded_.end(), [&](const auto& excluded) {
+            return excluded.second == *role.action && foe_.reasoner().knows(state.knowledge, excluded.first);
+          })) {
+        if (role.polarity == kb::Polarity::positive) ++i;  // and its negative outcome
+        continue;
+      }
       std::optional<foe::Edge> deterministic;
       if (role.polarity == kb::Polarity::none) {
         deterministic = edge;

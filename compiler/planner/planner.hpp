@@ -56,6 +56,9 @@ struct PlannerStats {
 struct PlannerOptions {
   // Off only to check the analysis against the exhaustive search.
   bool skip_irrelevant_sensing = true;
+  // Actions never tried from a state that knows the description: on-board
+  // replanning excludes an action where it failed (docs/replanning.md).
+  std::vector<std::pair<reasoner::NfId, kb::ActionId>> excluded;
 };
 
 class Planner {
@@ -67,6 +70,9 @@ class Planner {
   // The best plan from `start`, or nothing when the FOE failed (clash, state
   // limit: see foe.problem()).
   std::optional<PlanTree> plan(foe::StateId start, Value& value);
+  // The same for a belief that has already observed `observed` (sorted):
+  // the robot replanning with what it sensed on the way.
+  std::optional<PlanTree> plan(foe::StateId start, Value& value, const Observations& observed);
   PlannerStats stats() const;
   // Why the relevance analysis did not apply (every sensing is tried), or empty.
   const std::string& relevance_not_analysed() const { return relevance_not_analysed_; }
@@ -100,6 +106,7 @@ class Planner {
   std::string relevance_not_analysed_;
   std::unordered_map<Key, Decision, KeyHash> memo_;
   bool failed_ = false;
+  std::vector<std::pair<reasoner::NfId, kb::ActionId>> excluded_;
 };
 
 }  // namespace tino::planner

@@ -20,6 +20,7 @@ Controller::Controller(const map::Map& map, pioneer::RobotParams params, behavio
 behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
   lps_.update(state);
   if (localiser_.enabled()) lps_.relocate(localiser_.update(lps_));
+  if (on_localised) on_localised(lps_);
   blender_.begin_cycle();
   executor_.step();
   return blender_.evaluate(lps_);

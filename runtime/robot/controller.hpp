@@ -6,6 +6,7 @@
 // feeds it SIPs from a Pioneer, a lock-step test feeds it a Simulation.
 
 #include <cstdint>
+#include <functional>
 
 #include "activity/activity.hpp"
 #include "behaviors/fuzzy_blender.hpp"
@@ -40,6 +41,10 @@ class Controller {
   std::vector<pioneer::GripperCommand> take_gripper_commands() { return catalogue_.gripper().take(); }
   bool running() const { return executor_.running(); }
   void stop_all() noexcept { executor_.stop_all(); }
+
+  // Called every cycle once the pose is localised, before the behaviors
+  // step: the KA state follows the robot (replan/replanner.hpp).
+  std::function<void(const behaviors::Lps&)> on_localised;
 
   const behaviors::Lps& lps() const { return lps_; }
   const behaviors::FuzzyBlender& blender() const { return blender_; }

@@ -37,4 +37,16 @@ std::variant<activity::Activity, std::string> RobotActivities::make(std::string_
   return fmt::format("no activity named `{}` (known: {})", name, fmt::join(qualified_names(), ", "));
 }
 
+std::optional<std::pair<std::string, std::string>> RobotActivities::resolve(std::string_view name) const {
+  const auto colon = name.find(':');
+  const std::string_view kb_name = colon == std::string_view::npos ? std::string_view{} : name.substr(0, colon);
+  const std::string activity(colon == std::string_view::npos ? name : name.substr(colon + 1));
+  for (const Kb& kb : kbs_) {
+    if (!kb_name.empty() && kb.name != kb_name) continue;
+    const auto names = kb.registry->names();
+    if (std::find(names.begin(), names.end(), activity) != names.end()) return std::pair{kb.name, activity};
+  }
+  return std::nullopt;
+}
+
 }  // namespace tino::robot

@@ -4,7 +4,9 @@
 // added) that has it, as PATH does for programs, so that two KBs may both
 // plan for Room12 and the first one's plan is the robot's own.
 
+#include <optional>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <variant>
 #include <vector>
@@ -24,6 +26,8 @@ class RobotActivities {
   // The activity `name` (plain or `kb:NAME`) means, not yet started; or why
   // there is none (a message for people, listing what is known).
   std::variant<activity::Activity, std::string> make(std::string_view name) const;
+  // The KB whose activity `name` means, and the activity's own name, if any.
+  std::optional<std::pair<std::string, std::string>> resolve(std::string_view name) const;
 
  private:
   struct Kb {

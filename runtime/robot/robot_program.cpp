@@ -15,6 +15,7 @@
 #include "robot/controller.hpp"
 #include "robot/link_runner.hpp"
 #include "robot/robot_activities.hpp"
+#include "replan/replanner.hpp"
 
 namespace tino::robot {
 
@@ -52,7 +53,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   CLI::App app{program.name + ": run a generated activity on a Pioneer or tino-sim"};
   std::string robot_uri = "tcp:127.0.0.1:8101", map_file = program.default_map, activity_name, start_text;
   double max_time_s = 600, connect_timeout_s = 10;
-  bool list = false, quiet = false;
+  bool list = false, quiet = false, no_replan = false;
   app.add_option("-r,--robot", robot_uri, "serial:/dev/ttyS0[@baud] or tcp:host:port")->capture_default_str();
   auto* map_option = app.add_option("-m,--map", map_file, "the world map (2D-Map with Tino's corridors, rooms and doors)");
   if (!program.default_map.empty()) map_option->capture_default_str();
@@ -62,6 +63,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   app.add_option("--timeout", connect_timeout_s, "seconds to wait for the connection")->capture_default_str();
   app.add_flag("--list", list, "list the activities this program knows (as KB:NAME) and exit");
   app.add_flag("-q,--quiet", quiet, "print only the outcome");
+  app.add_flag("--no-replan", no_replan, "run the generated plan as it is: no monitoring, no replanning");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -103,6 +105,26 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   if (map.place_at(start.point()).empty())
     return fail(program, fmt::format("the start pose ({:.0f}, {:.0f}) is in no room or corridor of {}", start.x_mm, start.y_mm, map_file));
 
+  // Monitoring and replanning on board (docs/replanning.md): the task's
+  // activity is run by the replanner over the KB the program carries.
+  std::unique_ptr<replan::Replanner> replanner;
+  if (const auto resolved = activities.resolve(activity_name); resolved && !no_replan) {
+    for (const KbActivities& kb : program.kbs) {
+      if (kb.kb != resolved->first || !kb.knowledge) continue;
+      try {
+        replanner = std::make_unique<replan::Replanner>(kb.knowledge(), map);
+      } catch (const std::exception& e) {
+        return fail(program, fmt::format("the knowledge of KB {}: {}", kb.kb, e.what()));
+      }
+      if (!replanner->has_task(resolved->second)) {
+        replanner.reset();
+        break;
+      }
+      if (quiet) replanner->print = [](const std::string&) {};
+      activity = replanner->run(resolved->second);
+    }
+  }
+
   pioneer::LinkOptions options;
   options.uri = robot_uri;
   options.handle_signals = true;
@@ -129,7 +151,15 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
       fmt::print("{:6.1f} s  end   {}{}\n", entry.ended * 0.1, describe(entry), why.empty() ? "" : ": " + why);
     };
   }
+  if (replanner) {
+    hooks.ended = [print = std::move(hooks.ended), &replanner](const activity::TraceEntry& entry, const std::string& why) {
+      replanner->behavior_ended(why);
+      if (print) print(entry, why);
+    };
+  }
   Controller controller(map, *vocabulary, *params, start, hooks);
+  std::uint64_t cycle = 0;
+  if (replanner) controller.on_localised = [&](const behaviors::Lps& lps) { replanner->observe_pose(lps.pose().point(), cycle++); };
   RunLimits limits;
   limits.max_cycles = static_cast<std::uint64_t>(std::ceil(max_time_s * 10));
   limits.max_wall = std::chrono::hours(24);

@@ -16,10 +16,13 @@
 namespace tino::robot {
 
 // One KB's generated activities: `kb` as in `kb:NAME`, and the generated
-// registry function (`tino::generated::office::activities`).
+// registry function (`tino::generated::office::activities`), and the KB
+// with its tasks for replanning on board (`tinoc --emit knowledge`,
+// docs/replanning.md); without it the activities run as generated.
 struct KbActivities {
   std::string kb;
   const activity::Registry& (*registry)();
+  const char* (*knowledge)() = nullptr;
 };
 
 // A user library's behaviors: its vocabulary name and its registration.
