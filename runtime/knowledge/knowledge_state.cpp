@@ -46,7 +46,22 @@ bool KnowledgeState::at_expected_places() const {
 std::vector<std::string> KnowledgeState::places_at_pose() const { return places_at(map_, table_, pose_, tolerance_); }
 
 std::string KnowledgeState::describe() const {
-  std::vector<std::string> names = places_;
+  // The most specific places: a corridor goes without saying when the robot
+  // is close to one of its doors.
+  auto place_named = [&](const std::string& name) {
+    return std::find_if(table_.begin(), table_.end(), [&](const PlaceConcept& p) { return p.name == name; });
+  };
+  std::vector<std::string> names;
+  for (const std::string& name : places_) {
+    const auto place = place_named(name);
+    const bool implied = place != table_.end() && place->kind == PlaceConcept::Kind::area &&
+                         std::any_of(places_.begin(), places_.end(), [&](const std::string& other) {
+                           const auto near = place_named(other);
+                           return near != table_.end() && near->kind == PlaceConcept::Kind::near_door &&
+                                  near->corridor == place->artifact;
+                         });
+    if (!implied) names.push_back(name);
+  }
   for (const Literal& literal : observations_) names.push_back(literal.name());
   return names.empty() ? "⊤" : fmt::format("{}", fmt::join(names, " ⊓ "));
 }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "plan/probability.hpp"
@@ -54,6 +55,7 @@ activity::Activity Replanner::run(std::string activity) {
     if (!why_replan.empty()) {
       ++replans_;
       current = planner_->plan(task.goal, knowledge_.places(), knowledge_.observations(), excluded_);
+      current.from = knowledge_.describe();  // the most specific places, for people
     }
     if (!current.plan) {
       stop_reason_ = fmt::format("{}no plan reaches {} from {}", why_replan.empty() ? "" : why_replan + "; ", task.goal,
@@ -81,7 +83,11 @@ activity::Activity Replanner::run(std::string activity) {
         continue;
       }
       last_failure_.clear();
-      const std::vector<std::string> before = knowledge_.places();
+      // Where the plan has the robot start the action (the KA state has no
+      // pose before the first cycle), and where the KA state has it.
+      std::vector<std::string> before = planner_->places_known(step->state);
+      for (const std::string& place : knowledge_.places())
+        if (std::find(before.begin(), before.end(), place) == before.end()) before.push_back(place);
       const activity::Outcome outcome = co_await activity::start(action);
       if (!activity::succeeded(outcome)) {
         // Not again from where it failed; what its precondition needed and the

@@ -158,8 +158,11 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
     };
   }
   Controller controller(map, *vocabulary, *params, start, hooks);
-  std::uint64_t cycle = 0;
-  if (replanner) controller.on_localised = [&](const behaviors::Lps& lps) { replanner->observe_pose(lps.pose().point(), cycle++); };
+  if (replanner) {
+    controller.on_localised = [&](const behaviors::Lps& lps) {
+      replanner->observe_pose(lps.pose().point(), controller.executor().cycle() + 1);  // the cycle about to step
+    };
+  }
   RunLimits limits;
   limits.max_cycles = static_cast<std::uint64_t>(std::ceil(max_time_s * 10));
   limits.max_wall = std::chrono::hours(24);
