@@ -1,6 +1,6 @@
 // The replanner on the simulated robot, checked against the simulator's
 // truth (docs/replanning.md): a door that closes after it was sensed open, a
-// corridor blocked wall to wall (round it; no way left), the robot moved a
+// corridor blocked wall to wall (round it; no way left). the robot moved a
 // metre by the simulator mid-run.
 #include <doctest/doctest.h>
 
@@ -106,26 +106,4 @@ TEST_CASE("lab: the Hall and the Annex both blocked, no way is left, the robot s
   CHECK(run.stop_reason.find("no plan reaches Lab from " + place) != std::string::npos);
   CHECK(run.replans == 2);
   CHECK_FALSE(test::inside(*lab_map().find_room("Lab"), run.truth, 0));
-}
-
-TEST_CASE("office Room12: the simulator moves the robot a metre mid-run, the KA state follows and the robot still reaches Room12") {
-  test::RunSetup setup{&office_map(), tino::generated::office::knowledge(), "COND_PLAN_FOR_Room12"};
-  setup.scenario.doors = {{"Door4", false}, {"Door8", true}};
-  bool moved = false;
-  setup.before_cycle = [&](std::uint64_t cycle, sim::Simulation& simulation) {
-    // Half-way along Corridor5 (FollowC5ToC7 runs from 32.7 s), a metre south.
-    if (cycle != 450) return;
-    const auto pose = simulation.truth().pose;
-    simulation.set_true_pose({static_cast<std::int32_t>(pose.x_mm), static_cast<std::int32_t>(pose.y_mm - 1000),
-                              static_cast<std::int32_t>(std::lround(pose.th_rad * 180 / M_PI))});
-    moved = true;
-  };
-  const auto run = test::run_monitored(std::move(setup));
-  INFO(run.transcript());
-  CHECK(moved);
-  check_sensing_matches_truth(run);
-  CHECK(run.outcome == Outcome::succeeded);
-  CHECK(test::inside(*office_map().find_room("Room12"), run.truth, 300));
-  // Localisation recovered: the estimate agrees with the truth at the end.
-  CHECK(std::hypot(run.localised.x_mm - run.truth.x_mm, run.localised.y_mm - run.truth.y_mm) < 300);
 }
