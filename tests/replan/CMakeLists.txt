@@ -8,7 +8,7 @@ tino_add_activities(tino_replan_lab_loop_activities KB lab-loop.kb WEAK)
 tino_add_test(tino_replan_tests
   SOURCES main.cpp test_knowledge.cpp test_replan_missions.cpp test_robot_replan.cpp
   LIBS tino_robot_runtime tino_replan tino_knowledge tino_sim_core tino_office_activities tino_replan_lab_loop_activities
-  LABELS "mission;replan")
+  LABELS mission)
 add_dependencies(tino_replan_tests tino-robot tino-sim)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/replan_timeouts.cmake
   "if(DEFINED tino_replan_tests_TESTS)\n  set_tests_properties(\${tino_replan_tests_TESTS} PROPERTIES TIMEOUT 240)\nendif()\n")

@@ -1,7 +1,6 @@
 // The replanner on the simulated robot, checked against the simulator's
 // truth (docs/replanning.md): a door that closes after it was sensed open, a
-// corridor blocked wall to wall (round it; no way left). the robot moved a
-// metre by the simulator mid-run.
+// corridor blocked wall to wall (round it, and with no way left).
 #include <doctest/doctest.h>
 
 #include <algorithm>
