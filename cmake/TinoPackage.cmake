@@ -37,10 +37,12 @@ install(TARGETS ${tino_export_targets} ${tino_exported_programs} EXPORT TinoTarg
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The headers keep their part folders (`#include "activity/activity.hpp"`).
-foreach(part activity executor map pioneer behaviors localisation robot knowledge replan)
+foreach(part activity executor map pioneer behaviors localisation robot knowledge)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/${part} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tino
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
+# Not onboard_planner.hpp: it is the compiler's side, whose headers stay inside.
+install(FILES ${PROJECT_SOURCE_DIR}/runtime/replan/replanner.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tino/replan)
 set(tino_share_dir ${CMAKE_INSTALL_DATADIR}/tino)
 install(FILES ${PROJECT_SOURCE_DIR}/runtime/behaviors/standard.vocabulary.json ${PROJECT_SOURCE_DIR}/kb/office.map
         DESTINATION ${tino_share_dir})
