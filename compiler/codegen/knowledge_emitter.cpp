@@ -13,7 +13,9 @@ namespace tino::codegen {
 
 namespace {
 
-// A raw string delimiter the text does not contain.
+// A raw string delimiter the text does not contain (JSON escapes every
+// quote, so the first is always taken; kept so that the literal stays right
+// whatever the document's writer becomes).
 std::string raw_delimiter(std::string_view text) {
   for (int n = 0;; ++n) {
     std::string delimiter = n == 0 ? "tino" : fmt::format("tino{}", n);

@@ -41,7 +41,7 @@ TEST_CASE("on-board planner: the office task as tinoc planned it, then replans f
   REQUIRE(replan.plan);
   CHECK(replan.success == doctest::Approx(0.5));
   CHECK(actions_of(replan.plan->root) ==
-        std::vector<std::string>{"FollowC1ToC5", "FollowC5ToC7", "FollowC7ToD8", "SenseOpenDoor8"});
+        std::vector<std::string>{"FollowC1ToC5", "FollowC5ToC7", "FollowC7ToD8", "SenseOpenDoor8", "EnterD8"});
 
   // FollowC1ToC5 failed in Corridor1: with Door4 closed nothing is left.
   const auto none = planner.plan("Room12", {"Corridor1"}, closed4, {{"Corridor1", "FollowC1ToC5"}});
@@ -54,7 +54,7 @@ TEST_CASE("on-board planner: the office task as tinoc planned it, then replans f
   CHECK(planner.precondition_literals("FollowC1ToC5").empty());
 }
 
-TEST_CASE("tinoc --emit knowledge: a raw string delimiter the KB text does not contain") {
+TEST_CASE("tinoc --emit knowledge: the KB text comes back whole from the raw string, whatever it holds") {
   plan::ConditionalPlan plan;
   plan.kb_name = "odd";
   plan.kb_path = "odd.kb";
@@ -64,9 +64,10 @@ TEST_CASE("tinoc --emit knowledge: a raw string delimiter the KB text does not c
   const std::string source = "// a comment with )tino\" in it\nconcept A, B;\ninit B;\n";
   const auto emitted = codegen::emit_knowledge(source, {plan}, "best");
   CHECK(emitted.source_name == "odd_knowledge.cpp");
-  CHECK(emitted.source_text.find("R\"tino1(") != std::string::npos);
-  const auto begin = emitted.source_text.find("R\"tino1(") + 8;
-  const auto end = emitted.source_text.find(")tino1\"");
+  // JSON escapes the quote, so the literal's own delimiter cannot occur in it.
+  const auto begin = emitted.source_text.find("R\"tino(") + 7;
+  const auto end = emitted.source_text.rfind(")tino\"");
+  REQUIRE(end != std::string::npos);
   const auto document = nlohmann::json::parse(emitted.source_text.substr(begin, end - begin));
   CHECK(document.at("source") == source);
   CHECK(document.at("tasks").at(0).at("activity") == "COND_PLAN_FOR_A");
