@@ -60,6 +60,9 @@ struct PlannerOptions {
   // skips (about half the states of the benchmark's buildings). The FOE is
   // then the planner's own, not one to show or to plan other goals on.
   bool build_skipped_outcomes = true;
+  // Actions never tried from a state that knows the description: on-board
+  // replanning excludes an action where it failed (docs/replanning.md).
+  std::vector<std::pair<reasoner::NfId, kb::ActionId>> excluded;
 };
 
 class Planner {
@@ -71,6 +74,9 @@ class Planner {
   // The best plan from `start`, or nothing when the FOE failed (clash, state
   // limit: see foe.problem()).
   std::optional<PlanTree> plan(foe::StateId start, Value& value);
+  // The same for a belief that has already observed `observed` (sorted):
+  // the robot replanning with what it sensed on the way.
+  std::optional<PlanTree> plan(foe::StateId start, Value& value, const Observations& observed);
   PlannerStats stats() const;
   // Why the relevance analysis did not apply (every sensing is tried), or empty.
   const std::string& relevance_not_analysed() const { return relevance_not_analysed_; }
@@ -104,6 +110,7 @@ class Planner {
   std::string relevance_not_analysed_;
   std::unordered_map<Key, Decision, KeyHash> memo_;
   bool failed_ = false;
+  std::vector<std::pair<reasoner::NfId, kb::ActionId>> excluded_;
 };
 
 }  // namespace tino::planner
