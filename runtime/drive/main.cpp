@@ -7,14 +7,16 @@
 #include <fstream>
 #include <numbers>
 #include <sstream>
-#include <thread>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
 #include "drive/script.hpp"
+#include "pioneer/endpoint.hpp"
 #include "pioneer/link.hpp"
+#include "program/exit_code.hpp"
+#include "program/interrupts.hpp"
 
 namespace {
 
@@ -33,6 +35,7 @@ std::string status_line(const tino::pioneer::RobotState& s) {
 
 int main(int argc, char** argv) {
   using namespace tino;
+  using program::ExitCode;
   CLI::App app{"tino-drive: connect to a Pioneer or a simulator, show its state, run a motion script"};
   std::string robot = "tcp:127.0.0.1:8101", script_text, script_file;
   double duration = 0, timeout = 10, lost_timeout = 1;
@@ -45,13 +48,17 @@ int main(int argc, char** argv) {
   app.add_option("--lost-timeout", lost_timeout, "seconds without a SIP before the link is lost")->capture_default_str();
   app.add_flag("-q,--quiet", quiet, "no live line, only the identity and the final state");
   app.add_flag("--no-sonar", no_sonar, "leave the sonars off");
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? program::code(ExitCode::success) : program::code(ExitCode::usage);
+  }
 
   if (!script_file.empty()) {
     std::ifstream in(script_file);
     if (!in) {
       fmt::print(stderr, "tino-drive: error: cannot read `{}`\n", script_file);
-      return 2;
+      return program::code(ExitCode::usage);
     }
     std::stringstream buffer;
     buffer << in.rdbuf();
@@ -61,12 +68,17 @@ int main(int argc, char** argv) {
   const auto script = drive::parse_script(script_text, script_error);
   if (!script) {
     fmt::print(stderr, "tino-drive: error: script statement {}: {}\n", script_error.statement, script_error.message);
-    return 2;
+    return program::code(ExitCode::usage);
   }
 
+  if (std::string why; !pioneer::parse_endpoint(robot, why)) {
+    fmt::print(stderr, "tino-drive: error: --robot {}\n", why);
+    return program::code(ExitCode::usage);
+  }
+  // Ctrl-C ends the run: the robot is stopped and the link closed below.
+  const program::Interrupts interrupts;
   pioneer::LinkOptions options;
   options.uri = robot;
-  options.handle_signals = true;
   options.sonar = !no_sonar;
   options.lost_timeout = std::chrono::milliseconds(static_cast<long>(lost_timeout * 1000));
   const bool tty = isatty(STDOUT_FILENO);
@@ -80,7 +92,7 @@ int main(int argc, char** argv) {
   if (status != pioneer::LinkStatus::connected) {
     const auto why = link.last_error();
     fmt::print(stderr, "tino-drive: error: no connection to {}: {}\n", robot, why.empty() ? "timed out" : why);
-    return 1;
+    return program::code(ExitCode::no_connection);
   }
   const auto id = link.identity();
   const auto params = link.params();
@@ -104,9 +116,9 @@ int main(int argc, char** argv) {
   const auto wait_sips = [&](std::uint64_t sips) {
     const auto until = link.state().sip_count + sips;
     while (link.state().sip_count < until) {
-      if (link.status() != pioneer::LinkStatus::connected || link.terminate_requested()) return false;
+      if (link.status() != pioneer::LinkStatus::connected || interrupts.requested()) return false;
       show(false);
-      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+      link.wait_for_sip(link.state().sip_count, std::chrono::milliseconds(20));
     }
     return true;
   };
@@ -138,9 +150,13 @@ int main(int argc, char** argv) {
   fmt::print("link: {} SIPs, {} refused, faults: {} bad checksum, {} truncated, {} garbage bytes, {} unknown ids\n",
              counters.sips, counters.refused_sips, f.bad_checksum, f.truncated, f.garbage_bytes, f.unknown_id);
   const bool lost = link.status() == pioneer::LinkStatus::lost;
-  const bool interrupted = link.terminate_requested();
+  const bool interrupted = interrupts.requested();
   if (lost) fmt::print(stderr, "tino-drive: error: link lost: {}\n", link.last_error());
   link.close();
-  if (interrupted) return 130;
-  return lost ? 3 : 0;
+  if (interrupted) {
+    fmt::print(stderr, "tino-drive: signal {}: the robot is stopped, its motors disabled and the link closed\n",
+               interrupts.signal());
+    return program::code(ExitCode::interrupted);
+  }
+  return program::code(lost ? ExitCode::link_lost : ExitCode::success);
 }

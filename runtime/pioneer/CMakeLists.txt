@@ -6,7 +6,7 @@ add_library(tino_pioneer_protocol packet.cpp command.cpp sip.cpp robot_params.cp
 target_include_directories(tino_pioneer_protocol PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>)
 target_link_libraries(tino_pioneer_protocol PUBLIC fmt::fmt Boost::headers Threads::Threads)
 
-add_library(tino_pioneer endpoint.cpp robot_state.cpp link.cpp)
+add_library(tino_pioneer endpoint.cpp robot_state.cpp transport.cpp keepalive.cpp session.cpp published_state.cpp link.cpp)
 target_include_directories(tino_pioneer PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>)
 target_link_libraries(tino_pioneer PUBLIC tino_pioneer_protocol)
 

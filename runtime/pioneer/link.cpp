@@ -1,8 +1,15 @@
 #include "pioneer/link.hpp"
 
-#include "pioneer/link_impl.hpp"
+#include <future>
+#include <thread>
+
+#include "pioneer/published_state.hpp"
+#include "pioneer/session.hpp"
 
 namespace tino::pioneer {
+
+namespace asio = boost::asio;
+using Clock = std::chrono::steady_clock;
 
 std::string_view to_string(LinkStatus status) {
   switch (status) {
@@ -16,32 +23,81 @@ std::string_view to_string(LinkStatus status) {
   return "?";
 }
 
+// The link's thread and what runs on it: the session, ticked every 10 ms,
+// and the published state the caller's threads read.
+struct Link::Impl {
+  explicit Impl(LinkOptions o)
+      : options(std::move(o)),
+        log(options.log ? options.log : stderr_log_sink("pioneer link"), options.log_interval),
+        session(io, options, log, published),
+        tick_timer(io),
+        close_timer(io) {}
+
+  LinkOptions options;
+  RateLimitedLog log;
+  asio::io_context io;
+  PublishedState published;
+  Session session;
+  std::optional<asio::executor_work_guard<asio::io_context::executor_type>> work;
+  std::thread thread;
+  asio::steady_timer tick_timer, close_timer;
+
+  void start_thread() {
+    if (thread.joinable()) return;
+    io.restart();
+    work.emplace(io.get_executor());
+    tick();
+    thread = std::thread([this] { io.run(); });
+  }
+
+  void tick() {
+    tick_timer.expires_after(std::chrono::milliseconds(10));
+    tick_timer.async_wait([this](const boost::system::error_code& ec) {
+      if (ec) return;
+      session.tick(Clock::now());
+      tick();
+    });
+  }
+
+  // Gives the goodbye packets until `until` to leave, then lets go.
+  void finish_close(std::promise<void>* done, Clock::time_point until) {
+    if (session.goodbye_sent() || Clock::now() > until) {
+      session.finish();
+      tick_timer.cancel();
+      close_timer.cancel();
+      done->set_value();
+      return;
+    }
+    close_timer.expires_after(std::chrono::milliseconds(5));
+    close_timer.async_wait([this, done, until](const boost::system::error_code&) { finish_close(done, until); });
+  }
+};
+
+template <class F>
+void Link::post(F f) {
+  asio::post(impl_->io, [i = impl_.get(), f = std::move(f)]() mutable { f(*i); });
+}
+
 Link::Link(LinkOptions options) : impl_(std::make_unique<Impl>(std::move(options))) {}
 
 Link::~Link() { close(); }
 
 void Link::start() {
   impl_->start_thread();
-  asio::post(impl_->io, [i = impl_.get()] { i->begin_connect(); });
+  post([](Impl& i) { i.session.connect(); });
 }
 
 LinkStatus Link::connect_and_wait(std::chrono::milliseconds timeout) {
   start();
-  std::unique_lock lock(impl_->mutex);
-  impl_->changed.wait_for(lock, timeout, [&] {
-    return impl_->status == LinkStatus::connected || impl_->status == LinkStatus::failed;
-  });
-  return impl_->status;
+  return impl_->published.wait_for_status(
+      [](LinkStatus s) { return s == LinkStatus::connected || s == LinkStatus::failed; }, timeout);
 }
 
 void Link::reconnect() {
   if (!impl_->thread.joinable()) return start();
-  asio::post(impl_->io, [i = impl_.get()] {
-    {
-      std::lock_guard lock(i->mutex);
-      ++i->counters.reconnects;
-    }
-    i->begin_connect();
+  post([](Impl& i) {
+    i.published.count([](LinkCounters& c) { ++c.reconnects; });
+    i.session.connect();
   });
 }
 
@@ -50,111 +106,51 @@ void Link::close() {
   if (!i.thread.joinable()) return;
   std::promise<void> flushed;
   asio::post(i.io, [&i, &flushed] {
-    i.say_goodbye();
+    i.session.say_goodbye();
     i.finish_close(&flushed, Clock::now() + std::chrono::milliseconds(500));
   });
   flushed.get_future().wait();
   i.work.reset();
   i.io.stop();
   i.thread.join();
-  i.set_status(LinkStatus::closed);
+  i.published.set_status(LinkStatus::closed);
 }
 
-LinkStatus Link::status() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->status;
+LinkStatus Link::status() const { return impl_->published.status(); }
+std::string Link::last_error() const { return impl_->published.error(); }
+std::optional<RobotIdentity> Link::identity() const { return impl_->published.identity(); }
+std::optional<RobotParams> Link::params() const { return impl_->published.params(); }
+RobotState Link::state() const { return impl_->published.state(); }
+LinkCounters Link::counters() const { return impl_->published.counters(); }
+bool Link::wait_for_sip(std::uint64_t after, std::chrono::milliseconds timeout) const {
+  return impl_->published.wait_for_sip(after, timeout);
 }
-std::string Link::last_error() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->error;
-}
-std::optional<RobotIdentity> Link::identity() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->identity;
-}
-std::optional<RobotParams> Link::params() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->params;
-}
-RobotState Link::state() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->state;
-}
-LinkCounters Link::counters() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->counters;
-}
-bool Link::terminate_requested() const {
-  std::lock_guard lock(impl_->mutex);
-  return impl_->terminate;
-}
-void Link::on_lost(std::function<void(std::string_view)> callback) {
-  std::lock_guard lock(impl_->mutex);
-  impl_->lost_callback = std::move(callback);
-}
-void Link::on_sip(std::function<void(const RobotState&)> callback) {
-  std::lock_guard lock(impl_->mutex);
-  impl_->sip_callback = std::move(callback);
-}
-
-template <class F>
-void Link::post(F f) {
-  asio::post(impl_->io, [i = impl_.get(), f = std::move(f)]() mutable { f(*i); });
-}
+void Link::on_lost(std::function<void(std::string_view)> callback) { impl_->published.on_lost(std::move(callback)); }
+void Link::on_sip(std::function<void(const RobotState&)> callback) { impl_->published.on_sip(std::move(callback)); }
 
 void Link::set_velocity(double mm_s) {
-  post([mm_s](Impl& i) {
-    if (i.motion.mode != Impl::Motion::Mode::drive) i.motion = {Impl::Motion::Mode::drive, {}, {}, {}, 0, 0};
-    i.motion.vel = mm_s;
-    if (i.phase == Impl::Phase::running) i.write(make_command(Command::vel, static_cast<int>(std::lround(mm_s))));
-  });
+  post([mm_s](Impl& i) { i.session.set_velocity(mm_s); });
 }
 void Link::set_rot_velocity(double rad_s) {
-  post([rad_s](Impl& i) {
-    if (i.motion.mode != Impl::Motion::Mode::drive) i.motion = {Impl::Motion::Mode::drive, {}, {}, {}, 0, 0};
-    i.motion.rot_vel = rad_s;
-    i.motion.heading.reset();
-    if (i.phase == Impl::Phase::running) i.write(make_command(Command::rvel, wire_degrees(rad_s)));
-  });
+  post([rad_s](Impl& i) { i.session.set_rot_velocity(rad_s); });
 }
 void Link::set_heading(double rad) {
-  post([rad](Impl& i) {
-    if (i.motion.mode != Impl::Motion::Mode::drive) i.motion = {Impl::Motion::Mode::drive, {}, {}, {}, 0, 0};
-    i.motion.heading = rad;
-    i.motion.rot_vel.reset();
-    if (i.phase == Impl::Phase::running) i.write(make_command(Command::head, wire_degrees(rad)));
-  });
+  post([rad](Impl& i) { i.session.set_heading(rad); });
 }
 void Link::set_wheel_velocities(double left, double right) {
-  post([left, right](Impl& i) {
-    i.motion = {Impl::Motion::Mode::wheels, {}, {}, {}, left, right};
-    if (i.phase == Impl::Phase::running) i.send_motion();
-  });
+  post([left, right](Impl& i) { i.session.set_wheel_velocities(left, right); });
 }
 void Link::stop() {
-  post([](Impl& i) {
-    i.motion = {};
-    i.motion.mode = Impl::Motion::Mode::stopped;
-    if (i.phase == Impl::Phase::running || i.phase == Impl::Phase::lost) i.write(make_command(Command::stop));
-  });
+  post([](Impl& i) { i.session.stop(); });
 }
 void Link::set_sonar(bool on) {
-  post([on](Impl& i) {
-    i.options.sonar = on;
-    if (i.phase == Impl::Phase::running) i.write(make_command(Command::sonar, on ? 1 : 0));
-  });
+  post([on](Impl& i) { i.session.set_sonar(on); });
 }
 void Link::reset_odometry() {
-  post([](Impl& i) {
-    if (i.phase != Impl::Phase::running) return;
-    i.write(make_command(Command::seto));
-    i.interpreter->expect_jump();
-  });
+  post([](Impl& i) { i.session.reset_odometry(); });
 }
 void Link::send(Packet packet) {
-  post([packet = std::move(packet)](Impl& i) {
-    if (i.phase == Impl::Phase::running) i.write(packet);
-  });
+  post([packet = std::move(packet)](Impl& i) { i.session.send(packet); });
 }
 
 }  // namespace tino::pioneer

@@ -2,8 +2,12 @@
 // The client link to a Pioneer (or MobileSim, or tino-sim): the connection
 // state machine of docs/pioneer-protocol.md, typed commands, and the latest
 // decoded robot state. All I/O runs on the link's own thread; every public
-// call returns at once (except connect_and_wait and close, meant for start-up
-// and shutdown), so the runtime's 100 ms control cycle never blocks on it.
+// call returns at once (except connect_and_wait, wait_for_sip and close), so
+// the runtime's 100 ms control cycle never blocks on it. Inside: transport.hpp
+// (the bytes), session.hpp (the state machine), keepalive.hpp (the motion
+// intent re-sent), published_state.hpp (what other threads read). The link
+// installs no signal handler: Ctrl-C is the program's (program/interrupts.hpp),
+// which then calls close().
 
 #include <chrono>
 #include <cstdint>
@@ -33,9 +37,6 @@ struct LinkOptions {
   std::chrono::milliseconds config_timeout{1000};
   std::chrono::milliseconds connect_timeout{5000};  // TCP connect, and OPEN to the first SIP
   bool sonar = true;
-  // Install SIGINT/SIGTERM handlers that disable the motors and CLOSE before
-  // the program exits (see terminate_requested). For programs, not libraries.
-  bool handle_signals = false;
   double max_jump_mm = 600;                      // plausibility filter on the pose
   LogSink log;                                   // default: stderr
   std::chrono::milliseconds log_interval{1000};  // per kind of fault
@@ -68,7 +69,10 @@ class Link {
   std::optional<RobotParams> params() const;
   RobotState state() const;         // a snapshot, safe from any thread
   LinkCounters counters() const;
-  bool terminate_requested() const;
+  // Blocks until a SIP newer than the `after`-th arrived (true), the link is
+  // no longer connected or the timeout passed (false): a control loop's
+  // clock, which the robot sets (a SIP every 100 ms of robot time).
+  bool wait_for_sip(std::uint64_t after, std::chrono::milliseconds timeout) const;
 
   // Called on the link's thread: keep them short.
   void on_lost(std::function<void(std::string_view reason)> callback);

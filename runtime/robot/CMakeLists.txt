@@ -3,7 +3,7 @@
 # robot shares (robot_program.hpp), and tino-robot.
 add_library(tino_robot_runtime controller.cpp link_runner.cpp)
 target_include_directories(tino_robot_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>)
-target_link_libraries(tino_robot_runtime PUBLIC tino_behaviors tino_executor tino_localisation tino_pioneer)
+target_link_libraries(tino_robot_runtime PUBLIC tino_behaviors tino_executor tino_localisation tino_pioneer tino_program)
 
 add_library(tino_robot_program robot_program.cpp robot_activities.cpp)
 target_link_libraries(tino_robot_program PUBLIC tino_robot_runtime PRIVATE CLI11::CLI11 fmt::fmt)

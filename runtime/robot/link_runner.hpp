@@ -11,6 +11,7 @@
 
 #include "activity/activity.hpp"
 #include "pioneer/link.hpp"
+#include "program/exit_code.hpp"
 #include "robot/controller.hpp"
 
 namespace tino::robot {
@@ -20,9 +21,20 @@ struct RunLimits {
   std::chrono::milliseconds max_wall{std::chrono::minutes(15)};
 };
 
+// Why a run ended before its activity did.
+enum class StopReason {
+  none,               // it did not: the activity ended by itself
+  link_lost,          // the link left `connected` (lost, closed, failed)
+  interrupted,        // the caller's interrupted() said so (Ctrl-C)
+  out_of_robot_time,  // RunLimits::max_cycles
+  out_of_wall_time,   // RunLimits::max_wall
+};
+std::string_view to_string(StopReason reason);
+
 struct RunReport {
   activity::Outcome outcome = activity::Outcome::stopped;
-  std::string stopped_because;     // when the run did not end by itself: link lost, budget, interrupted
+  StopReason stop = StopReason::none;
+  std::string stopped_because;     // the stop in words ("the link to the robot is lost: no SIP for 500 ms")
   std::uint64_t cycles = 0;        // controller cycles run
   std::uint64_t sips = 0;          // SIPs that came in meanwhile (> cycles: some were skipped)
   double wall_s = 0;
@@ -30,9 +42,14 @@ struct RunReport {
 };
 
 // Starts `activity` on `controller` and runs it to its end, a limit, a link
-// loss, or until `interrupted()` says so; the robot is stopped afterwards.
+// loss, or until `interrupted()` says so (read at least every 20 ms of wall
+// time); the robot is stopped afterwards. Each cycle waits for the next SIP.
 // Rethrows an exception that ended the activity.
 RunReport run_on_link(pioneer::Link& link, Controller& controller, activity::Activity activity, RunLimits limits = {},
                       const std::function<bool()>& interrupted = {});
+
+// The program's exit code for a run: success, failed (the activity failed or
+// ran out of time), link_lost or interrupted.
+program::ExitCode exit_code_for(const RunReport& report);
 
 }  // namespace tino::robot

@@ -11,7 +11,10 @@
 #include <fmt/format.h>
 
 #include "behaviors/standard_vocabulary.hpp"
+#include "pioneer/endpoint.hpp"
 #include "pioneer/link.hpp"
+#include "program/exit_code.hpp"
+#include "program/interrupts.hpp"
 #include "robot/controller.hpp"
 #include "robot/link_runner.hpp"
 #include "robot/robot_activities.hpp"
@@ -20,9 +23,11 @@ namespace tino::robot {
 
 namespace {
 
-int fail(const RobotProgram& program, const std::string& message) {
+using program::ExitCode;
+
+int fail(const RobotProgram& program, const std::string& message, ExitCode exit_code = ExitCode::usage) {
   fmt::print(stderr, "{}: error: {}\n", program.name, message);
-  return 2;
+  return program::code(exit_code);
 }
 
 // The standard vocabulary and every library's, each registered on its own so
@@ -51,7 +56,7 @@ std::optional<behaviors::Pose> parse_pose(const std::string& text) {
 int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   CLI::App app{program.name + ": run a generated activity on a Pioneer or tino-sim"};
   std::string robot_uri = "tcp:127.0.0.1:8101", map_file = program.default_map, activity_name, start_text;
-  double max_time_s = 600, connect_timeout_s = 10;
+  double max_time_s = 600, connect_timeout_s = 10, lost_timeout_s = 0.5;
   bool list = false, quiet = false;
   app.add_option("-r,--robot", robot_uri, "serial:/dev/ttyS0[@baud] or tcp:host:port")->capture_default_str();
   auto* map_option = app.add_option("-m,--map", map_file, "the world map (2D-Map with Tino's corridors, rooms and doors)");
@@ -60,12 +65,14 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   app.add_option("--start", start_text, "the robot's map pose x,y,th_deg where its odometry reads zero (default: the map's RobotHome)");
   app.add_option("--max-time", max_time_s, "seconds of robot time before the run is stopped")->capture_default_str();
   app.add_option("--timeout", connect_timeout_s, "seconds to wait for the connection")->capture_default_str();
+  app.add_option("--lost-timeout", lost_timeout_s, "seconds without a SIP before the link is lost and the robot stopped")
+      ->capture_default_str();
   app.add_flag("--list", list, "list the activities this program knows (as KB:NAME) and exit");
   app.add_flag("-q,--quiet", quiet, "print only the outcome");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e) == 0 ? 0 : 2;
+    return app.exit(e) == 0 ? program::code(ExitCode::success) : program::code(ExitCode::usage);
   }
 
   RobotActivities activities;
@@ -78,7 +85,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   }
   if (list) {
     for (const auto& name : activities.qualified_names()) fmt::print("{}\n", name);
-    return 0;
+    return program::code(ExitCode::success);
   }
   if (activity_name.empty())
     return fail(program, fmt::format("--activity is required (known: {})", fmt::join(activities.qualified_names(), ", ")));
@@ -86,6 +93,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   if (const auto* why = std::get_if<std::string>(&made)) return fail(program, *why);
   auto activity = std::move(std::get<activity::Activity>(made));
   if (!(max_time_s > 0)) return fail(program, "--max-time must be positive");
+  if (!(lost_timeout_s > 0)) return fail(program, "--lost-timeout must be positive");
   if (map_file.empty()) return fail(program, "--map is required (this program has no default map)");
 
   map::Map map;
@@ -103,17 +111,22 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   if (map.place_at(start.point()).empty())
     return fail(program, fmt::format("the start pose ({:.0f}, {:.0f}) is in no room or corridor of {}", start.x_mm, start.y_mm, map_file));
 
+  if (std::string why; !pioneer::parse_endpoint(robot_uri, why)) return fail(program, "--robot " + why);
+  const program::Interrupts interrupts;
   pioneer::LinkOptions options;
   options.uri = robot_uri;
-  options.handle_signals = true;
+  options.lost_timeout = std::chrono::milliseconds(static_cast<long>(std::lround(lost_timeout_s * 1000)));
   pioneer::Link link(options);
   const auto status = link.connect_and_wait(std::chrono::milliseconds(static_cast<long>(connect_timeout_s * 1000)));
   if (status != pioneer::LinkStatus::connected)
-    return fail(program, fmt::format("no connection to {}: {}", robot_uri,
-                            link.last_error().empty() ? std::string(pioneer::to_string(status)) : link.last_error()));
+    return fail(program,
+                fmt::format("no connection to {}: {}", robot_uri,
+                            link.last_error().empty() ? std::string(pioneer::to_string(status)) : link.last_error()),
+                ExitCode::no_connection);
+  if (interrupts.requested()) return program::code(ExitCode::interrupted);  // the link's destructor says goodbye
   const auto params = link.params();
   const auto identity = link.identity();
-  if (!params) return fail(program, "the robot did not say what it is");
+  if (!params) return fail(program, "the robot did not say what it is", ExitCode::no_connection);
   if (!quiet && identity)
     fmt::print("robot: {} ({} {}), {} sonars; map {}; start ({:.0f}, {:.0f}, {:.0f} deg) in {}\n", identity->name,
                identity->robot_class, identity->subclass, params->sonars.size(), map_file, start.x_mm, start.y_mm,
@@ -135,21 +148,22 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   limits.max_wall = std::chrono::hours(24);
   RunReport report;
   try {
-    report = run_on_link(link, controller, std::move(activity), limits, [&] { return link.terminate_requested(); });
+    report = run_on_link(link, controller, std::move(activity), limits, [&] { return interrupts.requested(); });
   } catch (const std::exception& e) {
     link.close();
-    fmt::print(stderr, "{}: error: {} ended with an error: {}\n", program.name, activity_name, e.what());
-    return 1;
+    return fail(program, fmt::format("{} ended with an error: {}", activity_name, e.what()), ExitCode::failed);
   }
+
   const auto pose = controller.lps().pose();
   link.close();
+  if (report.stop == StopReason::interrupted)
+    fmt::print(stderr, "{}: signal {}: the robot is stopped, its motors disabled and the link closed\n", program.name,
+               interrupts.signal());
   fmt::print("{} {} after {:.1f} s of robot time ({} cycles, {:.1f} s wall); localised at ({:.0f}, {:.0f}) in {}\n",
              activity_name, report.stopped_because.empty() ? std::string(to_string(report.outcome)) : "stopped: " + report.stopped_because,
              report.cycles * 0.1, report.cycles, report.wall_s, pose.x_mm, pose.y_mm,
              map.place_at(pose.point()).empty() ? "no known place" : map.place_at(pose.point()));
-  if (report.stopped_because == "interrupted") return 130;
-  if (report.stopped_because.rfind("the link", 0) == 0) return 2;
-  return report.outcome == activity::Outcome::succeeded ? 0 : 1;
+  return program::code(exit_code_for(report));
 }
 
 }  // namespace tino::robot

@@ -2,10 +2,9 @@
 // An on-robot program (tino-robot, or one a user builds with tino_add_robot):
 // runs one of its KBs' activities on a Pioneer or tino-sim with the standard
 // behaviors plus those its libraries register. The command line, the output
-// and the exit codes are the same for every such program (docs/runtime.md):
-// 0 the activity succeeded, 1 it failed, was stopped or ended with an error,
-// 2 bad arguments, an unknown activity, a bad map or start pose, a vocabulary
-// that does not add up, no connection or a lost link, 130 Ctrl-C.
+// and the exit codes (program/exit_code.hpp, docs/runtime.md) are the same for
+// every such program. It owns SIGINT and SIGTERM while it runs: the robot is
+// stopped, its motors disabled and the link closed, then it exits 130.
 
 #include <string>
 #include <vector>

@@ -7,7 +7,7 @@ target_include_directories(tino_sim_core PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(tino_sim_core PUBLIC tino_pioneer_protocol tino_map Threads::Threads)
 
 add_executable(tino-sim main.cpp)
-target_link_libraries(tino-sim PRIVATE tino_sim_core CLI11::CLI11)
+target_link_libraries(tino-sim PRIVATE tino_sim_core tino_program CLI11::CLI11)
 
 # libFuzzer (clang, -DTINO_FUZZ=ON): the simulator's decoding of client commands.
 tino_add_fuzzer(fuzz_pioneer_server_decoder SOURCES fuzz_server_decoder.cpp LIBS tino_sim_core)

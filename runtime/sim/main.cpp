@@ -1,7 +1,6 @@
 // tino-sim: a simulated Pioneer serving the robot protocol over TCP and a
 // pseudo-terminal, in a 2D-Map world. See docs/pioneer.md.
 
-#include <csignal>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -15,17 +14,18 @@
 #include "map/map.hpp"
 #include "map/tokens.hpp"
 #include "pioneer/robot_params.hpp"
+#include "program/exit_code.hpp"
+#include "program/interrupts.hpp"
 #include "sim/recorder.hpp"
 #include "sim/sim_server.hpp"
 
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void on_signal(int) { g_stop = 1; }
+using tino::program::ExitCode;
 
 int fail(const std::string& message) {
   fmt::print(stderr, "tino-sim: error: {}\n", message);
-  return 2;
+  return tino::program::code(ExitCode::usage);
 }
 
 struct RobotSpec {
@@ -92,7 +92,11 @@ int main(int argc, char** argv) {
   app.add_option("--odometry-turn-error", options.odometry_turn_error,
                  "odometry's turn scale error, e.g. -0.03")->capture_default_str();
   app.add_option("--sonar-noise", options.sonar.noise_sigma_mm, "sonar noise sigma (mm), plus 1% of the range")->capture_default_str();
-  CLI11_PARSE(app, argc, argv);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e) == 0 ? tino::program::code(ExitCode::success) : tino::program::code(ExitCode::usage);
+  }
 
   std::vector<RobotSpec> specs;
   std::string error;
@@ -189,10 +193,12 @@ int main(int argc, char** argv) {
       fmt::print("tino-sim: serving on serial:{}\n", server.pty_link.empty() ? servers[0]->pty_path() : server.pty_link);
     fmt::print("tino-sim: {} robot{} in {}, speed x{}\n", specs.size(), several ? "s" : "", map_file, server.speed);
     std::fflush(stdout);
-    std::signal(SIGINT, on_signal);
-    std::signal(SIGTERM, on_signal);
-    while (!g_stop && (duration <= 0 || servers[0]->snapshot().time_s < duration))
-      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    // SIGINT and SIGTERM end the simulation as --duration does (pictures and
+    // the last lines written): the exit code is still success.
+    const tino::program::Interrupts interrupts;
+    while (!interrupts.wait_for(std::chrono::milliseconds(1)) &&
+           (duration <= 0 || servers[0]->snapshot().time_s < duration)) {
+    }
     for (auto& s : servers) s->stop();
     for (std::size_t i = 0; i < servers.size(); ++i) {
       const std::string svg_path = per_robot(svg, specs[i].name, several);
@@ -213,5 +219,5 @@ int main(int argc, char** argv) {
   } catch (const std::exception& e) {
     return fail(e.what());
   }
-  return 0;
+  return tino::program::code(ExitCode::success);
 }

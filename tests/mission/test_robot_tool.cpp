@@ -8,6 +8,7 @@
 
 #include "map/map.hpp"
 #include "sim/sim_server.hpp"
+#include "program/exit_code.hpp"
 #include "support/run_command.hpp"
 
 using namespace tino;
@@ -39,7 +40,7 @@ std::unique_ptr<sim::SimServer> simulator(bool door4, bool door8) {
 
 }  // namespace
 
-TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: a diagnostic and exit code 2") {
+TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map: exit code 2, no robot: 4, each with a diagnostic") {
   auto r = run("--no-such-option");
   CHECK(r.code == 2);
   r = run("--activity COND_PLAN_FOR_Room99");
@@ -66,10 +67,14 @@ TEST_CASE("tino-robot: bad arguments, an unknown activity, a bad map, no robot: 
   CHECK(r.code == 2);
   CHECK(has(r, "is in no room or corridor"));
   r = run("--activity COND_PLAN_FOR_Room12 --robot tcp:127.0.0.1:1 --timeout 2");
-  CHECK(r.code == 2);
+  CHECK(r.code == program::code(program::ExitCode::no_connection));
   CHECK(has(r, "tino-robot: error: no connection to tcp:127.0.0.1:1"));
   r = run("--activity COND_PLAN_FOR_Room12 --robot bogus:thing --timeout 2");
   CHECK(r.code == 2);
+  CHECK(has(r, "`bogus:thing`: expected serial:<device>[@baud] or tcp:<host>:<port>"));
+  r = run("--activity COND_PLAN_FOR_Room12 --lost-timeout 0");
+  CHECK(r.code == 2);
+  CHECK(has(r, "--lost-timeout must be positive"));
   r = run("--list");
   CHECK(r.code == 0);
   CHECK(r.output ==

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <atomic>
-#include <csignal>
 #include <cmath>
 #include <mutex>
 #include <random>
@@ -13,7 +12,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "fault_proxy.hpp"
+#include "support/fault_proxy.hpp"
 #include "pioneer/command.hpp"
 #include "sim_fixture.hpp"
 
@@ -294,25 +293,31 @@ TEST_CASE("connection failures are reported, not hung on") {
   CHECK(bad_uri.connect_and_wait(std::chrono::seconds(3)) == LinkStatus::failed);
 }
 
-TEST_CASE("SIGINT: a link that handles signals stops the robot, disables the motors and closes") {
+TEST_CASE("close(): the robot's last commands are STOP, ENABLE 0 and CLOSE (what a program does on Ctrl-C)") {
   auto sim = start_sim();
-  auto options = link_options(tcp_uri(*sim));
-  options.handle_signals = true;
-  pioneer::Link link(options);
+  pioneer::Link link(link_options(tcp_uri(*sim)));
   REQUIRE(link.connect_and_wait(std::chrono::seconds(5)) == LinkStatus::connected);
   link.set_velocity(150);
   REQUIRE(wait_sips(link, 10));
-  std::raise(SIGINT);
-  const auto give_up = std::chrono::steady_clock::now() + std::chrono::seconds(3);
-  while (!link.terminate_requested() && std::chrono::steady_clock::now() < give_up)
-    std::this_thread::sleep_for(std::chrono::milliseconds(2));
-  REQUIRE(link.terminate_requested());
+  link.close();
+  CHECK(link.status() == LinkStatus::closed);
   std::this_thread::sleep_for(std::chrono::milliseconds(100));
   const auto commands = sim->commands_received();
   REQUIRE(commands.size() >= 3);
   CHECK(commands[commands.size() - 3] == static_cast<std::uint8_t>(pioneer::Command::stop));
   CHECK(commands[commands.size() - 2] == static_cast<std::uint8_t>(pioneer::Command::enable));
   CHECK(commands.back() == static_cast<std::uint8_t>(pioneer::Command::close));
+}
+
+TEST_CASE("wait_for_sip: wakes at the next SIP, and at once when the link is not connected") {
+  auto sim = start_sim();
+  pioneer::Link link(link_options(tcp_uri(*sim)));
+  REQUIRE(link.connect_and_wait(std::chrono::seconds(5)) == LinkStatus::connected);
+  const auto before = link.state().sip_count;
+  CHECK(link.wait_for_sip(before, std::chrono::seconds(2)));
+  CHECK(link.state().sip_count > before);
   link.close();
-  CHECK(link.status() == LinkStatus::closed);
+  const auto t0 = std::chrono::steady_clock::now();
+  CHECK_FALSE(link.wait_for_sip(link.state().sip_count, std::chrono::seconds(2)));
+  CHECK(std::chrono::steady_clock::now() - t0 < std::chrono::milliseconds(500));
 }

@@ -12,6 +12,7 @@
 #include <utility>
 #include <vector>
 
+#include "program/exit_code.hpp"
 #include "support/run_command.hpp"
 
 namespace {
@@ -52,10 +53,15 @@ TEST_CASE("tino-sim and tino-drive reject bad input with a diagnostic and a non-
   CHECK(r.code == 2);
   CHECK(r.output.find("script statement 2: unknown command `jump`") != std::string::npos);
   r = run_command(kDrive + " -r tcp:127.0.0.1:1 --timeout 1");
-  CHECK(r.code == 1);
+  CHECK(r.code == tino::program::code(tino::program::ExitCode::no_connection));
   CHECK(r.output.find("no connection to tcp:127.0.0.1:1") != std::string::npos);
   r = run_command(kDrive + " -r bluetooth:robot");
-  CHECK(r.code == 1);
+  CHECK(r.code == tino::program::code(tino::program::ExitCode::usage));
+  CHECK(r.output.find("`bluetooth:robot`: expected serial:<device>[@baud] or tcp:<host>:<port>") != std::string::npos);
+  r = run_command(kDrive + " --no-such-option");
+  CHECK(r.code == tino::program::code(tino::program::ExitCode::usage));
+  r = run_command(kSim + " --no-such-option");
+  CHECK(r.code == tino::program::code(tino::program::ExitCode::usage));
 }
 
 TEST_CASE("end to end: tino-drive runs a script on tino-sim, which leaves a trace and an SVG") {
