@@ -1,4 +1,4 @@
-#include "fault_proxy.hpp"
+#include "support/fault_proxy.hpp"
 
 #include <chrono>
 
@@ -36,9 +36,34 @@ struct FaultProxy::Pipe : std::enable_shared_from_this<Pipe> {
 
   void damage(std::size_t n) {
     out.assign(buffer.begin(), buffer.begin() + static_cast<std::ptrdiff_t>(n));
-    auto& rng = proxy.rng_;
     std::lock_guard lock(proxy.mutex_);
     ++counts->chunks;
+    counts->bytes += n;
+    if (proxy.byte_rate_ > 0) return damage_bytes();
+    damage_chunk(n);
+  }
+
+  void damage_bytes() {
+    auto& rng = proxy.rng_;
+    std::uniform_real_distribution<double> draw(0, 1);
+    std::vector<std::uint8_t> kept;
+    kept.reserve(out.size());
+    for (std::uint8_t byte : out) {
+      const double u = draw(rng);
+      if (u < proxy.byte_rate_ / 2) {
+        kept.push_back(static_cast<std::uint8_t>(byte ^ (1 + std::uniform_int_distribution<int>(0, 254)(rng))));
+        ++counts->corrupted;
+      } else if (u < proxy.byte_rate_) {
+        ++counts->dropped;
+      } else {
+        kept.push_back(byte);
+      }
+    }
+    out = std::move(kept);
+  }
+
+  void damage_chunk(std::size_t n) {
+    auto& rng = proxy.rng_;
     const auto now = std::chrono::steady_clock::now();
     if (now - window > std::chrono::seconds(1)) {
       window = now;
@@ -80,6 +105,12 @@ FaultProxy::FaultProxy(unsigned short upstream_port, double rate, std::uint64_t 
   port_ = acceptor_.local_endpoint().port();
   accept();
   thread_ = std::thread([this] { io_.run(); });
+}
+
+FaultProxy::FaultProxy(unsigned short upstream_port, ByteFaults faults, std::uint64_t seed)
+    : FaultProxy(upstream_port, 0.0, seed, 0) {
+  std::lock_guard lock(mutex_);  // the proxy's thread reads it under the lock
+  byte_rate_ = faults.rate;
 }
 
 FaultProxy::~FaultProxy() {
