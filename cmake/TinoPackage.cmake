@@ -8,6 +8,7 @@ include(GNUInstallDirs)
 # Library target -> its name under Tino::. The runtime a robot program needs;
 # the compiler's libraries stay inside (tinoc is the compiler's interface).
 set(tino_exported_libraries
+  tino_geometry geometry
   tino_program program
   tino_activity activity
   tino_executor executor
@@ -36,7 +37,7 @@ install(TARGETS ${tino_export_targets} ${tino_exported_programs} EXPORT TinoTarg
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The headers keep their part folders (`#include "activity/activity.hpp"`).
-foreach(part program activity executor map pioneer behaviors localisation robot)
+foreach(part geometry program activity executor map pioneer behaviors localisation robot)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/${part} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tino
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()
