@@ -5,7 +5,7 @@
 
 using namespace tino::geometry;
 
-TEST_CASE("normalise_angle: into (-pi, pi], pi itself stays, -pi becomes pi") {
+TEST_CASE("normalise_angle: into the half-open interval from -pi to pi, pi stays, -pi becomes pi") {
   constexpr double pi = std::numbers::pi;
   CHECK(normalise_angle(0) == 0);
   CHECK(normalise_angle(pi) == doctest::Approx(pi));
