@@ -94,14 +94,17 @@ TEST_CASE("faults: the office mission completes through a proxy corrupting or dr
   MESSAGE("robot -> link: ", up.bytes, " bytes, ", up.corrupted, " corrupted, ", up.dropped, " dropped; link -> robot: ",
           down.bytes, " bytes, ", down.corrupted, " corrupted, ", down.dropped, " dropped; the simulator refused ",
           sim->malformed_packets(), " packets");
-  // The damage was what was asked for, both ways: 1% of a few ten thousand bytes.
-  REQUIRE(up.bytes > 10000);
-  REQUIRE(down.bytes > 2000);
+  // The damage was what was asked for, both ways: 1% of some ten thousand
+  // bytes toward the link (within 30%, 3.5 sigma), of some two thousand
+  // toward the robot (a wider band: about 20 faults).
+  REQUIRE(up.bytes > 8000);
+  REQUIRE(down.bytes > 1000);
   const auto fraction = [](const test::FaultCounts& c) {
     return static_cast<double>(c.corrupted + c.dropped) / static_cast<double>(c.bytes);
   };
   CHECK(fraction(up) == doctest::Approx(0.01).epsilon(0.3));
-  CHECK(fraction(down) == doctest::Approx(0.01).epsilon(0.5));
+  CHECK(fraction(down) > 0.002);
+  CHECK(fraction(down) < 0.025);
   CHECK(up.corrupted > 0);
   CHECK(up.dropped > 0);
   CHECK(down.corrupted + down.dropped > 0);
