@@ -11,3 +11,9 @@ target_link_libraries(tino-sim PRIVATE tino_sim_core CLI11::CLI11)
 
 # libFuzzer (clang, -DTINO_FUZZ=ON): the simulator's decoding of client commands.
 tino_add_fuzzer(fuzz_pioneer_server_decoder SOURCES fuzz_server_decoder.cpp LIBS tino_sim_core)
+
+# The simulated stereo head and its frame stream (OpenCV): a library of its
+# own, so that tino_sim_core and what links it stay free of OpenCV.
+add_library(tino_sim_camera stereo_camera.cpp camera_stream.cpp)
+target_link_libraries(tino_sim_camera PUBLIC tino_sim_core tino_stereo PRIVATE fmt::fmt)
+target_link_libraries(tino-sim PRIVATE tino_sim_camera)

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <thread>
 
@@ -15,6 +16,7 @@
 #include "map/map.hpp"
 #include "map/tokens.hpp"
 #include "pioneer/robot_params.hpp"
+#include "sim/camera_stream.hpp"
 #include "sim/recorder.hpp"
 #include "sim/sim_server.hpp"
 
@@ -92,6 +94,18 @@ int main(int argc, char** argv) {
   app.add_option("--odometry-turn-error", options.odometry_turn_error,
                  "odometry's turn scale error, e.g. -0.03")->capture_default_str();
   app.add_option("--sonar-noise", options.sonar.noise_sigma_mm, "sonar noise sigma (mm), plus 1% of the range")->capture_default_str();
+  int camera_port = -1;
+  std::string camera_size = "320x120";
+  double camera_tilt_deg = 0, camera_k1 = 0;
+  sim::StereoHeadGeometry head;
+  app.add_option("--camera-port", camera_port,
+                 "serve the stereo head's frames on this TCP port (0: any free port, printed; default: no camera)");
+  app.add_option("--camera-size", camera_size, "camera image size WxH: 320x120 (the pipeline's band) or 320x240")
+      ->capture_default_str();
+  app.add_option("--camera-height", head.height_m, "camera height above the floor (m)")->capture_default_str();
+  app.add_option("--camera-tilt", camera_tilt_deg, "camera tilt, degrees downward")->capture_default_str();
+  app.add_option("--camera-k1", camera_k1, "radial distortion k1 of both lenses (thesis model, barrel > 0)")
+      ->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
   std::vector<RobotSpec> specs;
@@ -115,6 +129,31 @@ int main(int argc, char** argv) {
   if (no_tcp) server.port = -1;
   if (no_tcp && !server.pty) return fail("with --no-tcp, give --pty, or nothing can connect");
   if (no_tcp && specs.size() > 1) return fail("--no-tcp with several robots: only the first has a pseudo-terminal");
+
+  std::unique_ptr<sim::CameraStream> camera;
+  if (camera_port >= 0) {
+    const auto x = camera_size.find('x');
+    const auto w = x == std::string::npos ? std::nullopt : map::parse_number(camera_size.substr(0, x));
+    const auto h = x == std::string::npos ? std::nullopt : map::parse_number(camera_size.substr(x + 1));
+    if (!w || !h) return fail(fmt::format("--camera-size `{}`: expected WxH, e.g. 320x120", camera_size));
+    head.width = static_cast<int>(*w);
+    head.height = static_cast<int>(*h);
+    head.tilt_rad = camera_tilt_deg * std::numbers::pi / 180;
+    if (camera_k1 != 0)
+      head.left_lens = head.right_lens = {camera_k1, (head.width - 1) / 2.0, (head.height - 1) / 2.0, head.width, head.height};
+    if (specs.size() > 1) return fail("--camera-port with several robots: the camera is on the first robot only; run one robot");
+    try {
+      sim::CameraStreamOptions camera_options;
+      camera_options.host = server.host;
+      camera_options.port = camera_port;
+      camera = std::make_unique<sim::CameraStream>(head, camera_options);
+      camera->start();
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+    server.on_cycle = [&camera](const sim::Simulation& s) { camera->on_cycle(s); };
+    fmt::print("tino-sim: camera {}x{} streaming on tcp:{}:{}\n", head.width, head.height, server.host, camera->port());
+  }
 
   sim::Scenario scenario;
   for (const auto& d : doors) {
@@ -194,6 +233,7 @@ int main(int argc, char** argv) {
     while (!g_stop && (duration <= 0 || servers[0]->snapshot().time_s < duration))
       std::this_thread::sleep_for(std::chrono::milliseconds(1));
     for (auto& s : servers) s->stop();
+    if (camera) camera->stop();
     for (std::size_t i = 0; i < servers.size(); ++i) {
       const std::string svg_path = per_robot(svg, specs[i].name, several);
       if (!svg_path.empty()) {

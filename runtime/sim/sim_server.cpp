@@ -165,6 +165,7 @@ struct SimServer::Impl {
 
   void cycle() {
     simulation.advance_cycle();
+    if (options.on_cycle) options.on_cycle(simulation);
     const bool any_open = (tcp_session && tcp_session->open()) || (pty_session && pty_session->open());
     std::optional<std::vector<std::uint8_t>> sip;
     if (any_open) sip = pioneer::frame(pioneer::encode_sip(simulation.sip()));

@@ -28,6 +28,8 @@ struct ServerOptions {
   double speed = 1;          // simulated seconds per real second
   std::chrono::milliseconds watchdog{2000};  // real time, as a real robot's
   pioneer::LogSink log;      // default: stderr
+  // Called on the simulation's thread after every cycle (the camera renders there).
+  std::function<void(const Simulation&)> on_cycle;
 };
 
 struct SimSnapshot {

@@ -13,6 +13,8 @@ add_library(tino_stereo
   triangulation.cpp
   calibration_file.cpp
   frame_source.cpp
+  frame_stream.cpp
+  stream_frame_source.cpp
   range_sensor.cpp
   synthetic_scene.cpp
   sense_door.cpp

@@ -9,6 +9,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "stereo/stream_frame_source.hpp"
+
 namespace tino::stereo {
 namespace {
 double now_s() {
@@ -113,10 +115,15 @@ int to_int(const std::string& s, const std::string& spec) {
 }  // namespace
 
 std::unique_ptr<FrameSource> open_frame_source(const std::string& spec) {
+  if (spec.rfind("tcp:", 0) == 0) {
+    auto options = parse_stream_spec(spec);
+    if (!options) throw std::invalid_argument(fmt::format("frame source '{}': expected tcp:<host>:<port>", spec));
+    return std::make_unique<StreamFrameSource>(std::move(*options));
+  }
   const auto colon = spec.find(':');
   if (colon == std::string::npos)
     throw std::invalid_argument(fmt::format(
-        "frame source '{}': expected files:<left>,<right> | v4l2:<l>,<r> | v4l2-sbs:<i>", spec));
+        "frame source '{}': expected files:<left>,<right> | v4l2:<l>,<r> | v4l2-sbs:<i> | tcp:<host>:<port>", spec));
   const std::string kind = spec.substr(0, colon);
   const auto args = split(spec.substr(colon + 1), ',');
   if (kind == "files" && (args.size() == 2 || args.size() == 4)) {

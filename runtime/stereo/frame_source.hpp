@@ -22,6 +22,8 @@ class FrameSource {
   /// The next frame, or nullopt at the end of the stream / on a camera failure.
   virtual std::optional<StereoFrame> next() = 0;
   virtual std::string describe() const = 0;
+  /// Why the last next() gave nothing ("" at a plain end of the stream).
+  virtual std::string error() const { return {}; }
 };
 
 /// Pairs of image files, played once in order.
@@ -74,6 +76,7 @@ class CallbackFrameSource final : public FrameSource {
 /// Start-up choice from one string:
 ///   "files:<left pattern>,<right pattern>[,first,last]"   (default 0..999)
 ///   "v4l2:<left index>,<right index>"   "v4l2-sbs:<index>"
+///   "tcp:<host>:<port>"   (tino-sim's camera stream, stream_frame_source.hpp)
 /// Throws std::invalid_argument on a malformed spec (the simulator source is made in code).
 std::unique_ptr<FrameSource> open_frame_source(const std::string& spec);
 

@@ -1,0 +1,13 @@
+# The simulated stereo head (runtime/sim/stereo_camera, camera_stream), its
+# frame stream and the FrameSource that reads it (runtime/stereo), and the
+# stereo sensing behaviors run against the simulator's truth.
+tino_add_test(tino_stereo_sim_tests
+  SOURCES test_main.cpp test_render.cpp test_frame_stream.cpp
+  LIBS tino_sim_camera tino_stereo fmt::fmt
+  LABELS stereo sim)
+if(TINO_SANITIZE)
+  target_compile_definitions(tino_stereo_sim_tests PRIVATE TINO_SANITIZED)
+endif()
+
+# libFuzzer (clang, -DTINO_FUZZ=ON): the frame-stream decoder.
+tino_add_fuzzer(fuzz_frame_stream SOURCES fuzz_frame_stream.cpp LIBS tino_stereo)
