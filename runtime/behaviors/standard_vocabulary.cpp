@@ -6,6 +6,7 @@
 
 #include "behaviors/detect_light.hpp"
 #include "behaviors/gripper.hpp"
+#include "behaviors/sense_door_stereo.hpp"
 
 namespace tino::behaviors {
 
@@ -60,6 +61,10 @@ void register_standard_behaviors(Vocabulary& vocabulary) {
                  [](const BehaviorContext& c, const Arguments&) { return std::make_unique<PutDown>(c.lps, c.gripper); });
   vocabulary.add({"SenseDoor", {door}, true, "close to the door, tell whether it is open (sonar)"}, sense_door);
   vocabulary.add({"SenseOpenDoor", {door}, true, "the same as SenseDoor, under the thesis's name"}, sense_door);
+  vocabulary.add({"SenseDoorStereo", {door}, true, "tell whether the door is open from the stereo range line through its gap"},
+                 [](const BehaviorContext& c, const Arguments& a) {
+                   return std::make_unique<SenseDoorStereo>(c.lps, c.blender, c.stereo, door_named(c.map(), a[0].name));
+                 });
 }
 
 const Vocabulary& standard_vocabulary() {

@@ -21,6 +21,7 @@
 #include "activity/executor.hpp"
 #include "behaviors/behaviors.hpp"
 #include "behaviors/gripper.hpp"
+#include "behaviors/stereo_head.hpp"
 #include "executor/behavior_catalogue.hpp"
 
 namespace tino::behaviors {
@@ -62,6 +63,7 @@ struct BehaviorContext {
   FuzzyBlender& blender;
   GripperChannel& gripper;
   const BehaviorTuning& tuning;
+  const StereoHead* stereo = nullptr;  // the robot's stereo head, if it has one
 
   const map::Map& map() const { return lps.map(); }
 };
@@ -121,6 +123,8 @@ class VocabularyCatalogue final : public executor::BehaviorCatalogue {
   std::unique_ptr<executor::RunningBehavior> make(const activity::BehaviorRequest& request) override;
   // The GRIPPER commands the behaviors asked for, for the caller to send.
   GripperChannel& gripper() { return gripper_; }
+  // The stereo head the stereo behaviors read (null: none); it must outlive the catalogue.
+  void attach_stereo(const StereoHead* head) { context_.stereo = head; }
 
  private:
   const Vocabulary& vocabulary_;

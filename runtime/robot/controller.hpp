@@ -39,6 +39,8 @@ class Controller {
   // The GRIPPER commands the last cycle's behaviors asked for, to send after its velocities.
   std::vector<pioneer::GripperCommand> take_gripper_commands() { return catalogue_.gripper().take(); }
   bool running() const { return executor_.running(); }
+  // The stereo head SenseDoorStereo reads (null: none); it must outlive the controller.
+  void attach_stereo(const behaviors::StereoHead* head) { catalogue_.attach_stereo(head); }
   void stop_all() noexcept { executor_.stop_all(); }
 
   const behaviors::Lps& lps() const { return lps_; }

@@ -108,7 +108,7 @@ TEST_CASE("vocabulary: unknown names, wrong arity, missing artifacts and wrong k
   const Vocabulary& vocabulary = standard_vocabulary();
   CHECK(refusal(vocabulary, request("Fly", {})) ==
         "no behavior named `Fly` in the vocabulary (known: AvoidObstacles, DetectLight, EnterDoor, ExitDoor, "
-        "FollowCorridor, GoTo, PickUp, PutDown, SenseDoor, SenseOpenDoor)");
+        "FollowCorridor, GoTo, PickUp, PutDown, SenseDoor, SenseDoorStereo, SenseOpenDoor)");
   CHECK(refusal(vocabulary, request("EnterDoor", {})) == "EnterDoor(door: a door) takes 1 artifact, not EnterDoor()");
   CHECK(refusal(vocabulary, request("AvoidObstacles", {"Door4"})) ==
         "AvoidObstacles() takes 0 artifacts, not AvoidObstacles(Door4)");
