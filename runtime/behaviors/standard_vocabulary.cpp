@@ -51,9 +51,10 @@ void register_standard_behaviors(Vocabulary& vocabulary) {
                  [](const BehaviorContext& c, const Arguments& a) {
                    return std::make_unique<GoTo>(c.lps, c.blender, c.tuning, place_point(c.map(), a[0].name), a[0].name);
                  });
-  vocabulary.add({"DetectLight", {{"room", {Kind::room}}}, true, "in the room, tell whether its light is on"},
+  vocabulary.add({"DetectLight", {{"room", {Kind::room}}}, true, "in the room, tell whether its light is on (by the camera when the robot has one, else the photocell)"},
                  [](const BehaviorContext& c, const Arguments& a) {
-                   return std::make_unique<DetectLight>(c.lps, c.blender, room_named(c.map(), a[0].name));
+                   return std::make_unique<DetectLight>(c.lps, c.blender, room_named(c.map(), a[0].name),
+                                                        DetectLightTuning{}, c.stereo);
                  });
   vocabulary.add({"PickUp", {}, false, "pick up the package lying in the robot's room"},
                  [](const BehaviorContext& c, const Arguments&) { return std::make_unique<PickUp>(c.lps, c.gripper); });

@@ -1,7 +1,7 @@
 #pragma once
 // What a stereo head tells the behaviors, without OpenCV: the interpretation
 // of the newest range line through a doorway, and whether the head works.
-// The implementation (stereo_perception.hpp, library tino_stereo_behaviors)
+// It also reports how bright its images are, for DetectLight. The implementation (stereo_perception.hpp, library tino_stereo_behaviors)
 // runs the stereo pipeline on a FrameSource; a robot without a camera has
 // none, and the stereo behaviors fail with that reason.
 
@@ -22,6 +22,8 @@ struct DoorwayLook {
   double confidence = 0;            // agreement x coverage, 0 to 1
 };
 
+enum class LightSeen { on, off, unknown };
+
 class StereoHead {
  public:
   virtual ~StereoHead() = default;
@@ -34,6 +36,8 @@ class StereoHead {
   virtual DoorwayLook look_through(Local jamb_a, Local jamb_b) const = 0;
   // Mean grey level (0-255) of the newest left image.
   virtual std::optional<double> brightness() const = 0;
+  // Whether the newest left image shows a lit room (section 8.2's routine).
+  virtual LightSeen light_seen() const = 0;
 };
 
 }  // namespace tino::behaviors

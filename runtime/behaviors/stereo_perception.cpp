@@ -27,7 +27,11 @@ bool StereoPerception::update(std::uint64_t robot_cycle) {
     return false;
   }
   reading_ = sensor_.process(*frame);
-  brightness_ = cv::mean(frame->left)[0];
+  const stereo::LightReport light = stereo::sense_light_on(frame->left);
+  brightness_ = light.mean_brightness;
+  light_ = light.state == stereo::SensedState::open_or_on  ? LightSeen::on
+           : light.state == stereo::SensedState::closed_or_off ? LightSeen::off
+                                                    : LightSeen::unknown;
   cycle_ = robot_cycle;
   return true;
 }

@@ -27,6 +27,7 @@ class StereoPerception final : public StereoHead {
   std::string fault() const override { return fault_; }
   DoorwayLook look_through(Local jamb_a, Local jamb_b) const override;
   std::optional<double> brightness() const override { return brightness_; }
+  LightSeen light_seen() const override { return light_; }
   // The newest range line (robot frame, metres), if any.
   const std::optional<stereo::RangeReading>& reading() const { return reading_; }
 
@@ -35,6 +36,7 @@ class StereoPerception final : public StereoHead {
   stereo::StereoRangeSensor sensor_;
   std::optional<stereo::RangeReading> reading_;
   std::optional<double> brightness_;
+  LightSeen light_ = LightSeen::unknown;
   std::uint64_t cycle_ = 0;
   std::string fault_;
 };

@@ -88,7 +88,7 @@ TEST_CASE("a sensing action needs a behavior that senses, a moving action one th
   CHECK_FALSE(c.ok);
   CHECK(contains(c.diagnostics,
                  "error: sensing action `S` is bound to `EnterDoor`, which senses nothing\n  --> test.kb:1:44\n"));
-  CHECK(contains(c.diagnostics, "note: the behaviors that sense are DetectLight, SenseDoor, SenseOpenDoor"));
+  CHECK(contains(c.diagnostics, "note: the behaviors that sense are DetectLight, SenseDoor, SenseDoorStereo, SenseOpenDoor"));
   CHECK(contains(c.diagnostics, "error: moving action `M` is bound to `SenseDoor`, which is a sensing behavior\n"));
 }
 

@@ -155,21 +155,25 @@ TEST_CASE("speed: the simulator with the camera on runs at least 10x real time")
   std::uint64_t checksum = 0;
   const auto t0 = std::chrono::steady_clock::now();
   const double cpu0 = thread_cpu_s();
+  const std::clock_t process0 = std::clock();  // all threads: OpenCV's pool too
   for (int i = 0; i < cycles; ++i) {
     simulation.advance_cycle();
     (void)simulation.sip();
     checksum += camera.render(simulation.world(), simulation.truth().pose, simulation.time_s()).left.at<std::uint8_t>(60, 160);
   }
   const double cpu_s = thread_cpu_s() - cpu0;
+  const double process_s = static_cast<double>(std::clock() - process0) / CLOCKS_PER_SEC;
   const double real_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The thread's CPU time is what the simulator needs; the wall clock also
   // counts the other programs this shared machine runs.
   const double factor = cycles * sim::Simulation::kCycleS / cpu_s;
-  MESSAGE(fmt::format("{} cycles with a 320x120 pair each: {:.2f} ms CPU per cycle ({:.2f} ms wall), {:.0f}x real time "
-                      "by CPU ({:.0f}x by the wall clock; checksum {})",
-                      cycles, 1000 * cpu_s / cycles, 1000 * real_s / cycles, factor,
-                      cycles * sim::Simulation::kCycleS / real_s, checksum));
+  MESSAGE(fmt::format("{} cycles with a 320x120 pair each: {:.2f} ms CPU per cycle on this thread, {:.2f} ms in all "
+                      "threads, {:.2f} ms wall; {:.0f}x real time by the thread's CPU, {:.0f}x by the process's, "
+                      "{:.0f}x by the wall clock (checksum {})",
+                      cycles, 1000 * cpu_s / cycles, 1000 * process_s / cycles, 1000 * real_s / cycles, factor,
+                      cycles * sim::Simulation::kCycleS / process_s, cycles * sim::Simulation::kCycleS / real_s, checksum));
 #if defined(NDEBUG) && !defined(TINO_SANITIZED)
   CHECK(factor >= 10);
+  CHECK(cycles * sim::Simulation::kCycleS / process_s >= 10);
 #endif
 }

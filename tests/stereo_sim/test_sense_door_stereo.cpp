@@ -8,66 +8,18 @@
 
 #include <fmt/format.h>
 
-#include "activity/activity.hpp"
 #include "behaviors/artifacts.hpp"
-#include "behaviors/stereo_perception.hpp"
-#include "mission/lockstep.hpp"
-#include "robot/controller.hpp"
-#include "sim_camera_support.hpp"
+#include "stereo_lockstep.hpp"
 
 using namespace tino;
 using activity::Outcome;
+using test::run;
+using test::camera_of;
+using test::Sensed;
 
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
-
-activity::Activity sense(activity::Behavior behavior, bool& open) { open = co_await activity::sense(behavior, "OpenDoor"); }
-
-struct Sensed {
-  Outcome outcome = Outcome::stopped;
-  bool open = false;
-  std::string why;
-  std::uint64_t cycles = 0;
-};
-
-// The robot senses `door` with `behavior`, its stereo head fed by `source`
-// (null: a robot without one).
-Sensed run(sim::Simulation& simulation, const std::string& behavior, const std::string& door,
-           std::unique_ptr<stereo::FrameSource> source, const sim::StereoHeadGeometry& head = {}) {
-  test::LockStep lockstep(simulation);
-  Sensed result;
-  executor::ExecutorHooks hooks;
-  hooks.ended = [&](const activity::TraceEntry&, const std::string& why) {
-    if (!why.empty()) result.why = why;
-  };
-  const auto start = simulation.truth().pose;
-  robot::Controller controller(test::office(), simulation.params(), {start.x_mm, start.y_mm, start.th_rad}, hooks);
-  std::optional<behaviors::StereoPerception> perception;
-  if (source) {
-    perception.emplace(std::move(source), sim::true_calibration(head));
-    controller.attach_stereo(&*perception);
-  }
-  controller.start(sense(activity::Behavior{behavior, {door}}, result.open));
-  while (controller.running() && result.cycles < 300) {
-    const auto& state = lockstep.advance();
-    if (perception) perception->update(state.sip_count);
-    lockstep.command(controller.cycle(state));
-    ++result.cycles;
-  }
-  lockstep.command({});
-  result.outcome = controller.executor().outcome();
-  return result;
-}
-
-std::unique_ptr<stereo::FrameSource> camera_of(sim::Simulation& simulation, const sim::StereoHeadGeometry& head = {}) {
-  auto camera = std::make_shared<sim::StereoCamera>(head);
-  return std::make_unique<stereo::CallbackFrameSource>(
-      [&simulation, camera]() -> std::optional<stereo::StereoFrame> {
-        return camera->render(simulation.world(), simulation.truth().pose, simulation.time_s());
-      },
-      "tino-sim's stereo head, in process");
-}
 
 // Where FollowCorridor leaves a robot for `door`: on its corridor's centre
 // line, facing along the corridor (the door to one side).
