@@ -6,6 +6,7 @@
 
 #include "behaviors/detect_light.hpp"
 #include "behaviors/gripper.hpp"
+#include "behaviors/sense_door_stereo.hpp"
 
 namespace tino::behaviors {
 
@@ -51,9 +52,10 @@ void register_standard_behaviors(Vocabulary& vocabulary) {
                  [](const BehaviorContext& c, const Arguments& a) {
                    return std::make_unique<GoTo>(c.lps, c.blender, c.tuning, place_point(c.map(), a[0].name), a[0].name);
                  });
-  vocabulary.add({"DetectLight", {{"room", {Kind::room}}}, true, "in the room, tell whether its light is on"},
+  vocabulary.add({"DetectLight", {{"room", {Kind::room}}}, true, "in the room, tell whether its light is on (by the camera when the robot has one, else the photocell)"},
                  [](const BehaviorContext& c, const Arguments& a) {
-                   return std::make_unique<DetectLight>(c.lps, c.blender, room_named(c.map(), a[0].name));
+                   return std::make_unique<DetectLight>(c.lps, c.blender, room_named(c.map(), a[0].name),
+                                                        DetectLightTuning{}, c.stereo);
                  });
   vocabulary.add({"PickUp", {}, false, "pick up the package lying in the robot's room"},
                  [](const BehaviorContext& c, const Arguments&) { return std::make_unique<PickUp>(c.lps, c.gripper); });
@@ -63,6 +65,10 @@ void register_standard_behaviors(Vocabulary& vocabulary) {
                   "from the door's corridor or room: in front of the door, tell whether it is open (sonar)"},
                  sense_door);
   vocabulary.add({"SenseOpenDoor", {door}, true, "the same as SenseDoor, under the thesis's name"}, sense_door);
+  vocabulary.add({"SenseDoorStereo", {door}, true, "tell whether the door is open from the stereo range line through its gap"},
+                 [](const BehaviorContext& c, const Arguments& a) {
+                   return std::make_unique<SenseDoorStereo>(c.lps, c.blender, c.stereo, door_named(c.map(), a[0].name));
+                 });
 }
 
 const Vocabulary& standard_vocabulary() {
