@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "explain/replay.hpp"
+#include "explain/report.hpp"
 #include "frontend/parse.hpp"
 #include "kb/elaborate.hpp"
 
@@ -89,10 +91,13 @@ bool Compilation::check_initial_state(const kb::Expr& init) {
   reasoner::Knowledge closed = reasoner_->close_state(reasoner_->store().get(reasoner_->normalize(init)));
   if (!closed.clash) return true;
   const auto [first, second] = *closed.clash;
-  diagnostics_->error(fmt::format("the initial state is inconsistent: it knows both `{}` and `{}`, which are disjoint",
-                                  model_->concept_name(first), model_->concept_name(second)),
-                      init.loc)
-      .note(fmt::format("`{}` is declared here", model_->concept_name(first)), model_->concepts[first].loc)
+  Diagnostic& d = diagnostics_->error(fmt::format("the initial state is inconsistent: it knows both `{}` and `{}`, which are disjoint",
+                                                  model_->concept_name(first), model_->concept_name(second)),
+                                      init.loc);
+  const explain::Replay replay(*reasoner_, init);
+  const explain::Renderer renderer(*model_, *sources_, explain::path_state_names(*model_, replay, "init"), init.loc);
+  explain::explain_clash(d, replay, renderer, *closed.clash);
+  d.note(fmt::format("`{}` is declared here", model_->concept_name(first)), model_->concepts[first].loc)
       .note(fmt::format("`{}` is declared here", model_->concept_name(second)), model_->concepts[second].loc);
   return false;
 }
@@ -123,13 +128,13 @@ bool Compilation::make_foe(const std::optional<kb::Expr>& init_override, bool bu
   PhaseTimer timer(*this, "foe");
   if (build_whole) foe_->build_all();
   if (foe_->problem()) {
-    report_foe_problem(*foe_, *diagnostics_);
+    report_foe_problem(*foe_, *init, *sources_, *diagnostics_);
     return false;
   }
   return true;
 }
 
-void report_foe_problem(foe::Foe& foe, DiagnosticEngine& diagnostics) {
+void report_foe_problem(foe::Foe& foe, const kb::Expr& init, const SourceManager& sources, DiagnosticEngine& diagnostics) {
   const foe::Problem& problem = *foe.problem();
   const kb::Model& model = foe.reasoner().model();
   if (problem.kind == foe::Problem::Kind::state_limit) {
@@ -167,6 +172,14 @@ void report_foe_problem(foe::Foe& foe, DiagnosticEngine& diagnostics) {
   if (last_action) d.label = "this action's effects lead to the inconsistent state";
   d.note(path.empty() ? std::string("in the initial state")
                       : fmt::format("a shortest path from init ({} actions): {}", path.size(), fmt::join(path, ", ")));
+  // Why the state at the end of that path knows each of the two.
+  explain::Replay replay(foe.reasoner(), init);
+  if (replay.follow(shortest) == shortest.size() && replay.last().knowledge.clash) {
+    const explain::Renderer renderer(model, sources, explain::path_state_names(model, replay, "the inconsistent state"), init.loc);
+    explain::explain_clash(d, replay, renderer, *replay.last().knowledge.clash);
+    d.help(fmt::format("`--check --explain '{}:{}'` shows the whole derivation", fmt::join(path, ","),
+                       model.concept_name(problem.clash.second)));
+  }
   d.note(fmt::format("`{}` is declared here", model.concept_name(problem.clash.first)),
          model.concepts[problem.clash.first].loc);
   d.note(fmt::format("`{}` is declared here", model.concept_name(problem.clash.second)),

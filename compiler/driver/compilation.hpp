@@ -85,7 +85,9 @@ class Compilation {
 
 // Reports why an FOE stopped: the state limit, or a clash with a shortest
 // path from init to a state that has it.
-void report_foe_problem(foe::Foe& foe, DiagnosticEngine& diagnostics);
+// Why each of the two disjoint concepts is known there comes from replaying
+// that path from `init` with provenance (explain/).
+void report_foe_problem(foe::Foe& foe, const kb::Expr& init, const SourceManager& sources, DiagnosticEngine& diagnostics);
 
 // Scope timer that adds to a Compilation's phase times.
 class PhaseTimer {

@@ -3,8 +3,11 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <deque>
 #include <map>
 
+#include "explain/replay.hpp"
+#include "explain/report.hpp"
 #include "plan/probability.hpp"
 #include "planner/conditional_plan.hpp"
 #include "planner/planner.hpp"
@@ -85,11 +88,11 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
   std::optional<planner::PlanTree> tree = foe.problem() ? std::nullopt : search.plan(0, value);
   if (!tree) {
     // The FOE stopped: a clash or the state limit.
-    if (foe.problem()) report_foe_problem(foe, diagnostics);
+    if (foe.problem()) report_foe_problem(foe, init, compilation_.sources(), diagnostics);
     return std::nullopt;
   }
   if (value.success <= 0) {
-    explain_no_plan(request, foe, plan_request.goals);
+    explain_no_plan(request, init, foe, plan_request.goals);
     return std::nullopt;
   }
 
@@ -147,7 +150,8 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
 
 // Says which part of the goal is never known, and where the parts that are
 // known can be reached (the whole FOE from this initial state is built).
-void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, const std::vector<reasoner::NfId>& goals) {
+void PlanningStage::explain_no_plan(const GoalRequest& request, const kb::Expr& init, foe::Foe& foe,
+                                    const std::vector<reasoner::NfId>& goals) {
   DiagnosticEngine& diagnostics = compilation_.diagnostics();
   const kb::Model& model = compilation_.model();
   Diagnostic& d = diagnostics.error(fmt::format("no plan reaches `{}`", request.goal_text), request.goal.front().loc);
@@ -175,6 +179,66 @@ void PlanningStage::explain_no_plan(const GoalRequest& request, foe::Foe& foe, c
     }
   }
   d.note(fmt::format("no reachable state knows all of the goal ({} states explored)", foe.size()));
+  explain_closest_state(d, request, init, foe);
+}
+
+// The reachable state nearest to the goal: the most of one alternative's
+// concepts known, then the fewest actions from init; and, for each concept
+// it lacks, what could conclude it and what the state lacks for that.
+void PlanningStage::explain_closest_state(Diagnostic& d, const GoalRequest& request, const kb::Expr& init, foe::Foe& foe) {
+  const kb::Model& model = compilation_.model();
+  reasoner::Reasoner& reasoner = foe.reasoner();
+  // Breadth first: the fewest actions from init, and the path there.
+  std::vector<std::optional<std::pair<foe::StateId, kb::RoleId>>> reached_from(foe.size());
+  std::vector<foe::StateId> order{0};
+  std::vector<bool> seen(foe.size(), false);
+  seen[0] = true;
+  for (std::size_t i = 0; i < order.size(); ++i) {
+    for (const foe::Edge& edge : foe.state(order[i]).edges) {
+      if (seen[edge.target]) continue;
+      seen[edge.target] = true;
+      reached_from[edge.target] = std::pair{order[i], edge.role};
+      order.push_back(edge.target);
+    }
+  }
+  std::size_t best_known = 0;
+  foe::StateId best_state = 0;
+  const kb::Expr* best_alternative = &request.goal.front();
+  for (foe::StateId id : order) {  // nearest first, so that ties keep the nearest
+    const reasoner::NormalForm& known = reasoner.store().get(foe.state(id).knowledge.description);
+    for (const kb::Expr& alternative : request.goal) {
+      auto count = static_cast<std::size_t>(std::count_if(alternative.atoms.begin(), alternative.atoms.end(),
+                                                          [&](kb::ConceptId c) { return known.contains(c); }));
+      if (count > best_known) best_known = count, best_state = id, best_alternative = &alternative;
+    }
+  }
+  std::vector<kb::RoleId> path;
+  for (foe::StateId at = best_state; reached_from[at]; at = reached_from[at]->first) path.push_back(reached_from[at]->second);
+  std::reverse(path.begin(), path.end());
+  explain::Replay replay(reasoner, init);
+  if (replay.follow(path) != path.size()) return;  // cannot happen: the path is made of FOE edges
+  std::vector<std::string> names;
+  for (const explain::TracedState& state : replay.states()) {
+    auto id = foe.find(state.knowledge.description);
+    names.push_back(id ? foe::Foe::state_name(*id) : std::string("?"));
+  }
+  std::vector<std::string> roles, known, missing;
+  for (kb::RoleId role : path) roles.push_back(model.role_name(role));
+  const explain::TracedState& closest = replay.last();
+  for (kb::ConceptId c : best_alternative->atoms) {
+    (closest.knows(reasoner, c) ? known : missing).push_back(fmt::format("`{}`", model.concept_name(c)));
+  }
+  if (best_known == 0) {
+    d.note("no reachable state knows any concept of the goal");
+  } else {
+    d.note(fmt::format("the closest state is {} ({}): it knows {} but not {}", names.back(),
+                       path.empty() ? std::string("the initial state") : fmt::format("from init by {}", fmt::join(roles, ", ")),
+                       fmt::join(known, ", "), fmt::join(missing, ", ")));
+  }
+  const explain::Renderer renderer(model, compilation_.sources(), names, init.loc);
+  for (kb::ConceptId c : best_alternative->atoms) {
+    if (!closest.knows(reasoner, c)) explain::explain_absence(d, replay, renderer, replay.states().size() - 1, c, 3);
+  }
 }
 
 std::string plan_outline(const plan::Step& step) {

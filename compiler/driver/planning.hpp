@@ -55,7 +55,9 @@ class PlanningStage {
   std::optional<PlannedGoal> plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy,
                                       std::size_t max_states);
   std::string derive_name(const GoalRequest& request, const kb::Expr& init);
-  void explain_no_plan(const GoalRequest& request, foe::Foe& foe, const std::vector<reasoner::NfId>& goals);
+  void explain_no_plan(const GoalRequest& request, const kb::Expr& init, foe::Foe& foe,
+                       const std::vector<reasoner::NfId>& goals);
+  void explain_closest_state(Diagnostic& d, const GoalRequest& request, const kb::Expr& init, foe::Foe& foe);
 
   Compilation& compilation_;
   std::string kb_name_, kb_path_;

@@ -15,6 +15,8 @@
 #include "codegen/emit.hpp"
 #include "driver/compilation.hpp"
 #include "driver/depfile.hpp"
+#include "driver/dump_stage.hpp"
+#include "driver/explain_stage.hpp"
 #include "driver/exit_codes.hpp"
 #include "driver/output_files.hpp"
 #include "driver/planning.hpp"
@@ -47,6 +49,8 @@ struct Options {
   std::vector<std::string> vocabularies;
   std::string map_path;
   std::string from_map;
+  std::vector<std::string> explain;
+  std::string dump_after;
 };
 
 // Every run ends here: the diagnostics on standard error, and the exit code
@@ -177,7 +181,17 @@ int run(const Options& options) {
   const bool bound = bindings::check_kb_bindings(compilation.ast(), {options.vocabularies, options.map_path},
                                                  compilation.sources(), compilation.diagnostics());
   // Elaborated even when a binding is wrong, so that one run reports both kinds of error.
-  if (!compilation.elaborate() || !bound || !compilation.reason()) return finish(compilation);
+  const bool elaborated = compilation.elaborate();
+  if (elaborated && options.dump_after == "model") {
+    std::cout << driver::dump_model(compilation.model(), compilation.sources());
+    return finish(compilation);
+  }
+  if (!elaborated || !bound || !compilation.reason()) return finish(compilation);
+  if (options.dump_after == "tbox" || options.dump_after == "normal-forms") {
+    std::cout << (options.dump_after == "tbox" ? driver::dump_tbox(compilation.reasoner())
+                                               : driver::dump_normal_forms(compilation.reasoner()));
+    return finish(compilation);
+  }
   std::optional<kb::Expr> init = compilation.model().init;
   if (!options.init.empty()) {
     init = compilation.resolve_expression("<command line>", options.init);
@@ -189,14 +203,17 @@ int run(const Options& options) {
   // The whole FOE is built only to be shown (or counted when there is no
   // goal); planning builds the part it needs.
   const bool wants_whole_foe = !options.dot_path.empty() || !options.json_path.empty() || requests->empty();
-  if (wants_whole_foe && !init) {
+  if ((wants_whole_foe || !options.explain.empty()) && !init) {
     compilation.diagnostics()
-        .error(requests->empty() ? "the KB has no initial state and no goal: there is nothing to build"
-                                 : "--dot and --json show the FOE from the initial state, but the KB has no `init`")
+        .error(!options.explain.empty() ? "--explain names states of the FOE from the initial state, but the KB has no `init`"
+               : requests->empty()      ? "the KB has no initial state and no goal: there is nothing to build"
+                                        : "--dot and --json show the FOE from the initial state, but the KB has no `init`")
         .help("write `init C;` in the KB, or pass --init C");
     return finish(compilation);
   }
   if (options.check) {
+    // Nothing else builds the FOE: its states are numbered breadth first.
+    if (!options.explain.empty()) std::cout << driver::explain_queries(compilation, options.explain, *init, options.max_states);
     if (options.stats) print_stats(compilation);
     return finish(compilation);
   }
@@ -235,6 +252,12 @@ int run(const Options& options) {
       std::cout << fmt::format("FOE of {}: {} states, {} edges (no goal: give --goal, or --dot/--json to see it)\n",
                                options.kb_paths.front(), compilation.foe().size(), compilation.foe().edge_count());
     }
+  }
+  // After planning and the FOE outputs, so that the states have this run's numbers.
+  if (!options.explain.empty()) {
+    std::string explanations = driver::explain_queries(compilation, options.explain, *init, options.max_states);
+    if (compilation.diagnostics().has_errors()) return finish(compilation);
+    std::cout << explanations;
   }
   if (!outputs.commit(compilation.diagnostics())) return finish(compilation);
   if (!options.depfile_path.empty())
@@ -278,6 +301,11 @@ void add_options(CLI::App& app, Options& options) {
   app.add_option("--vocabulary", options.vocabularies,
                  "check bindings against this behavior manifest too, besides the standard one (repeatable)");
   app.add_option("--map", options.map_path, "check that every artifact a binding names is in this map, of its kind");
+  app.add_option("--explain", options.explain,
+                 "explain why a state knows a concept, or can take an action: s14:OpenDoor8, "
+                 "FollowC1ToD4,SenseOpenDoor4+:Room12 (the actions from init), s3:EnterD4 (repeatable)");
+  app.add_option("--dump-after", options.dump_after, "print what a stage made and stop: model, tbox or normal-forms")
+      ->check(CLI::IsMember({"model", "tbox", "normal-forms"}));
   app.add_option("--from-map", options.from_map, "write the KB of this map's building (to -o FILE, or standard output)")
       ->excludes(kb);
 }

@@ -111,6 +111,11 @@ bool Foe::build_all(ExpansionOrder order, std::uint64_t seed) {
   return true;
 }
 
+std::optional<StateId> Foe::find(reasoner::NfId description) const {
+  if (auto it = by_description_.find(description); it != by_description_.end()) return it->second;
+  return std::nullopt;
+}
+
 std::vector<RoleId> Foe::path_to(StateId id) const {
   std::vector<RoleId> path;
   while (id != 0) {

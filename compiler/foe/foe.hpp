@@ -68,6 +68,8 @@ class Foe {
   // Every reachable state is built and expanded (build_all() succeeded).
   bool complete() const { return complete_; }
 
+  // The state that knows exactly `description`, if it has been built.
+  std::optional<StateId> find(reasoner::NfId description) const;
   // The roles on the first path found from init to `id`.
   std::vector<RoleId> path_to(StateId id) const;
   // "init" for state 0, "s<N>" otherwise.

@@ -41,13 +41,25 @@ void merge_alls_by_role(std::vector<std::pair<RoleId, NfId>>& alls, Conjoin conj
 }
 }  // namespace
 
+const ClosureTrace::Atom* ClosureTrace::find_atom(ConceptId c) const {
+  auto it = std::find_if(atoms.begin(), atoms.end(), [c](const Atom& a) { return a.concept_id == c; });
+  return it == atoms.end() ? nullptr : &*it;
+}
+
+const ClosureTrace::Kappa* ClosureTrace::find_kappa(RoleId role) const {
+  auto it = std::find_if(kappas.begin(), kappas.end(), [role](const Kappa& k) { return k.role == role; });
+  return it == kappas.end() ? nullptr : &*it;
+}
+
 // One closure computation: a worklist over newly known concepts. Each
 // closure owns its containers, so closures may nest (normalising an ALL
-// filler while closing a state).
+// filler while closing a state). With a trace it also records why each part
+// is there: `origin_` is what is being applied, set only when tracing, so
+// that an untraced closure pays one predictable branch per new part.
 class Reasoner::Closure {
  public:
-  Closure(Reasoner& reasoner, bool with_rules, Knowledge* knowledge)
-      : r_(reasoner), with_rules_(with_rules), knowledge_(knowledge) {}
+  Closure(Reasoner& reasoner, bool with_rules, Knowledge* knowledge, ClosureTrace* trace)
+      : r_(reasoner), with_rules_(with_rules), knowledge_(knowledge), trace_(trace) {}
 
   NormalForm run(const NormalForm& seed) {
     for (const auto& [role, filler] : seed.alls) merge_all(role, filler);
@@ -58,6 +70,7 @@ class Reasoner::Closure {
       while (!worklist_.empty()) {
         ConceptId c = worklist_.back();
         worklist_.pop_back();
+        if (trace_) origin_ = {Origin::Kind::told, c};
         apply(r_.told(c).parts);
         for (std::uint32_t d : r_.definitions_by_atom_[c]) try_definition(d);
         if (with_rules_) {
@@ -74,6 +87,7 @@ class Reasoner::Closure {
   void add_atom(ConceptId c) {
     if (!sorted_insert(nf_.atoms, c)) return;
     worklist_.push_back(c);
+    if (trace_) trace_->atoms.push_back({c, origin_});
     if (knowledge_ && !knowledge_->clash) {
       for (ConceptId other : r_.disjoint_with_[c]) {
         if (nf_.contains(other)) {
@@ -89,6 +103,7 @@ class Reasoner::Closure {
   }
 
   void merge_all(RoleId role, NfId filler) {
+    if (trace_) trace_->alls.push_back({role, filler, origin_});
     auto it = std::lower_bound(nf_.alls.begin(), nf_.alls.end(), role,
                                [](const auto& entry, RoleId r) { return entry.first < r; });
     if (it != nf_.alls.end() && it->first == role) {
@@ -106,7 +121,9 @@ class Reasoner::Closure {
     for (const auto& fill : conclusion.fills) add_fill(fill);
     for (ConceptId c : conclusion.atoms) add_atom(c);
     if (knowledge_) {
-      for (RoleId role : conclusion.kappas) sorted_insert(knowledge_->executable, role);
+      for (RoleId role : conclusion.kappas) {
+        if (sorted_insert(knowledge_->executable, role) && trace_) trace_->kappas.push_back({role, origin_});
+      }
     }
   }
 
@@ -131,13 +148,16 @@ class Reasoner::Closure {
 
   void try_definition(std::uint32_t d) {
     if (nf_.contains(r_.definition_concept_[d])) return;
-    if (holds(r_.definitions_[d].lhs)) apply(r_.definitions_[d].rhs);
+    if (!holds(r_.definitions_[d].lhs)) return;
+    if (trace_) origin_ = {Origin::Kind::definition, r_.definitions_[d].source};
+    apply(r_.definitions_[d].rhs);
   }
 
   void try_rule(std::uint32_t rule) {
     if (sorted_contains(fired_, rule)) return;
     if (!holds(r_.rules_[rule].lhs)) return;
     sorted_insert(fired_, rule);
+    if (trace_) origin_ = {Origin::Kind::rule, r_.rules_[rule].source};
     apply(r_.rules_[rule].rhs);
   }
 
@@ -159,13 +179,17 @@ class Reasoner::Closure {
     }
     sort_unique(candidates);
     for (std::uint32_t rule : candidates) {
-      if (holds(r_.epistemic_rules_[rule].lhs)) apply(r_.epistemic_rules_[rule].rhs);
+      if (!holds(r_.epistemic_rules_[rule].lhs)) continue;
+      if (trace_) origin_ = {Origin::Kind::rule, r_.epistemic_rules_[rule].source};
+      apply(r_.epistemic_rules_[rule].rhs);
     }
   }
 
   Reasoner& r_;
   bool with_rules_;
   Knowledge* knowledge_;
+  ClosureTrace* trace_;
+  Origin origin_;  // what is being applied (kept only when tracing)
   NormalForm nf_;
   std::vector<ConceptId> worklist_;
   std::vector<std::uint32_t> fired_;
@@ -198,7 +222,7 @@ Reasoner::Reasoner(const kb::Model& model) : model_(model) {
   }
   for (std::size_t pass = 0; pass <= defined.size(); ++pass) {
     std::vector<CompiledRule> compiled;
-    for (ConceptId c : defined) compiled.push_back({compile_condition(model.told[c]), Conclusion{{c}, {}, {}, {}}});
+    for (ConceptId c : defined) compiled.push_back({compile_condition(model.told[c]), Conclusion{{c}, {}, {}, {}}, c});
     bool stable = pass > 0 && std::equal(compiled.begin(), compiled.end(), definitions_.begin(), definitions_.end(),
                                          [](const CompiledRule& a, const CompiledRule& b) { return a.lhs.alls == b.lhs.alls; });
     definitions_ = std::move(compiled);
@@ -215,13 +239,17 @@ Reasoner::Reasoner(const kb::Model& model) : model_(model) {
   }
 
   unconditional_effects_.assign(model.roles.size(), NormalFormStore::top);
-  for (const kb::Rule& rule : model.rules) {
-    CompiledRule compiled{compile_condition(rule.lhs), compile_conclusion(rule.rhs)};
+  unconditional_effect_sources_.resize(model.roles.size());
+  for (std::uint32_t index = 0; index < model.rules.size(); ++index) {
+    const kb::Rule& rule = model.rules[index];
+    CompiledRule compiled{compile_condition(rule.lhs), compile_conclusion(rule.rhs), index};
     const Condition& lhs = compiled.lhs;
     if (lhs.atoms.empty() && lhs.alls.empty() && lhs.fills.empty() && lhs.not_known.empty()) {
       auto& alls = compiled.rhs.alls;
       for (const auto& [role, filler] : alls) {
-        if (model.roles[role].is_action()) unconditional_effects_[role] = conjoin(unconditional_effects_[role], filler);
+        if (!model.roles[role].is_action()) continue;
+        unconditional_effects_[role] = conjoin(unconditional_effects_[role], filler);
+        unconditional_effect_sources_[role].push_back({index, filler});
       }
       std::erase_if(alls, [&](const auto& entry) { return model.roles[entry.first].is_action(); });
       const Conclusion& rest = compiled.rhs;
@@ -290,8 +318,9 @@ const Reasoner::Told& Reasoner::told(ConceptId c) {
   return told_[c];
 }
 
-NormalForm Reasoner::close_description(const NormalForm& seed, bool with_rules, Knowledge* knowledge) {
-  return Closure(*this, with_rules, knowledge).run(seed);
+NormalForm Reasoner::close_description(const NormalForm& seed, bool with_rules, Knowledge* knowledge,
+                                       ClosureTrace* trace) {
+  return Closure(*this, with_rules, knowledge, trace).run(seed);
 }
 
 NfId Reasoner::normalize(const kb::Expr& expr) {
@@ -379,6 +408,19 @@ Knowledge Reasoner::close_state(NormalForm seed) {
   NormalForm closed = close_description(seed, true, &knowledge);
   knowledge.description = store_.intern(std::move(closed));
   return knowledge;
+}
+
+Knowledge Reasoner::close_state_traced(NormalForm seed, ClosureTrace& trace) {
+  Knowledge knowledge;
+  NormalForm closed = close_description(seed, true, &knowledge, &trace);
+  knowledge.description = store_.intern(std::move(closed));
+  return knowledge;
+}
+
+bool Reasoner::persists(ConceptId c, RoleId role) const {
+  if (persists_through_all_[c]) return true;
+  if (model_.roles[role].polarity == kb::Polarity::none && persists_through_moving_[c]) return true;
+  return sorted_contains(persists_through_role_[role], c);
 }
 
 NormalForm Reasoner::post(const Knowledge& state, RoleId role) {

@@ -37,6 +37,50 @@ struct Knowledge {
   std::optional<Clash> clash;
 };
 
+// Why one part of a closure is there: the first derivation that put it
+// there, so that every premise became known before it (explain/ builds
+// derivation trees from these).
+struct Origin {
+  enum class Kind : std::uint8_t {
+    seed,        // given: the initial state's description, or what an action's POST carried in
+    told,        // `source` (a concept) is known, and its told parents or definition include it
+    definition,  // `source` (a defined concept) was recognised: its definition holds
+    rule,        // the KB's rule model().rules[source] fired
+  };
+  Kind kind = Kind::seed;
+  std::uint32_t source = 0;
+};
+
+// What a traced closure (Reasoner::close_state_traced) records. Planning
+// never traces: provenance is recomputed for the states a user asks about.
+struct ClosureTrace {
+  struct Atom {
+    ConceptId concept_id;
+    Origin origin;
+  };
+  struct AllPart {  // one contribution to the ALL restriction on a role
+    RoleId role;
+    NfId filler;
+    Origin origin;
+  };
+  struct Kappa {
+    RoleId role;
+    Origin origin;
+  };
+  std::vector<Atom> atoms;  // in the order they became known
+  std::vector<AllPart> alls;
+  std::vector<Kappa> kappas;  // the first rule that made each role executable
+
+  const Atom* find_atom(ConceptId c) const;
+  const Kappa* find_kappa(RoleId role) const;
+};
+
+// One rule `⊤ ↦ ∀R.C` over an action R (every sensing outcome has one).
+struct UnconditionalEffect {
+  std::uint32_t rule;  // index into model().rules
+  NfId filler;
+};
+
 struct ReasonerStats {
   std::size_t concepts = 0;
   std::size_t rules = 0;               // after expansion of the short forms
@@ -73,9 +117,18 @@ class Reasoner {
   // States ------------------------------------------------------------------------
   // Closes a seed description under the TBox and every rule.
   Knowledge close_state(NormalForm seed);
+  // The same closure, recording in `trace` why each part is there.
+  Knowledge close_state_traced(NormalForm seed, ClosureTrace& trace);
   // POST(s, R) of Fig. 6.2: the seed of the R-successor of a state.
   NormalForm post(const Knowledge& state, RoleId role);
   bool knows(const Knowledge& state, NfId goal) const { return satisfies(store_.get(state.description), goal); }
+
+  // What post() draws on, for explanations: the rules `⊤ ↦ ∀R.C` over `role`,
+  // and whether knowing `c` persists through `role` (a `persist` declaration).
+  const std::vector<UnconditionalEffect>& unconditional_effects(RoleId role) const {
+    return unconditional_effect_sources_[role];
+  }
+  bool persists(ConceptId c, RoleId role) const;
 
   // Analysis ----------------------------------------------------------------------
   // The concepts that reaching one of `goals` from `initial` (a closed state
@@ -100,6 +153,7 @@ class Reasoner {
   struct CompiledRule {
     Condition lhs;
     Conclusion rhs;
+    std::uint32_t source = 0;  // the KB rule it compiles (a definition: its concept)
   };
   struct Told {
     bool ready = false;
@@ -112,7 +166,8 @@ class Reasoner {
   Conclusion compile_conclusion(const kb::Expr& expr);
   const Told& told(ConceptId c);
   NfId conjoin(NfId a, NfId b);
-  NormalForm close_description(const NormalForm& seed, bool with_rules, Knowledge* knowledge);
+  NormalForm close_description(const NormalForm& seed, bool with_rules, Knowledge* knowledge,
+                               ClosureTrace* trace = nullptr);
   void index_rule(const CompiledRule& rule, std::uint32_t id, std::vector<std::vector<std::uint32_t>>& by_atom,
                   std::vector<std::uint32_t>& structural);
 
@@ -137,6 +192,7 @@ class Reasoner {
   // R whatever the state, merged per role and added in post(), so that states
   // do not each carry one ALL restriction per sensing action of the KB.
   std::vector<NfId> unconditional_effects_;
+  std::vector<std::vector<UnconditionalEffect>> unconditional_effect_sources_;
   std::vector<std::optional<std::vector<ConceptId>>> subsumers_;
   std::unordered_map<std::uint64_t, NfId> conjoin_cache_;
 };
