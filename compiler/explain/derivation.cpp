@@ -145,6 +145,13 @@ bool mentions(const std::vector<RoleId>& roles, RoleId role) { return std::find(
 
 Derivation derive(const Replay& replay, std::size_t state, ConceptId c) { return Deriver(replay).derive(state, c); }
 
+std::vector<Derivation> derive(const Replay& replay, std::size_t state, const std::vector<ConceptId>& concepts) {
+  Deriver deriver(replay);
+  std::vector<Derivation> out;
+  for (ConceptId c : concepts) out.push_back(deriver.derive(state, c));
+  return out;
+}
+
 Executability executability(const Replay& replay, std::size_t state, kb::ActionId action_id) {
   const kb::Model& model = replay.reasoner().model();
   const kb::Action& action = model.actions[action_id];
@@ -173,7 +180,11 @@ Executability executability(const Replay& replay, std::size_t state, kb::ActionI
     Blocked b = lacking(replay, state, rule.lhs);
     b.kind = Blocked::Kind::rule;
     b.rule = i;
-    e.blocked.push_back(std::move(b));
+    // `sense ... when` makes one rule per outcome, from one statement: one reason.
+    const bool repeats = std::any_of(e.blocked.begin(), e.blocked.end(), [&](const Blocked& other) {
+      return model.rules[*other.rule].loc == rule.loc && other.missing == b.missing && other.known_not_known == b.known_not_known;
+    });
+    if (!repeats) e.blocked.push_back(std::move(b));
   }
   return e;
 }

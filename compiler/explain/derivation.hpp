@@ -41,6 +41,9 @@ struct Derivation {
 // Why state `state` of `replay` knows `c` (it must know it). Each
 // (state, concept) is explained once; later uses are `repeated`.
 Derivation derive(const Replay& replay, std::size_t state, ConceptId c);
+// Several at once, sharing what was explained: a premise common to two is
+// explained in the first and `repeated` in the second.
+std::vector<Derivation> derive(const Replay& replay, std::size_t state, const std::vector<ConceptId>& concepts);
 
 // A rule that could conclude something, and what the state lacks for it.
 struct Blocked {

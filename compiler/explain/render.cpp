@@ -137,15 +137,15 @@ std::string Renderer::tree(const Derivation& derivation) const {
 std::string Renderer::sentence(const Blocked& b, std::size_t state) const {
   const std::string& s = state_name(state);
   std::string lacks;
-  if (!b.missing.empty()) lacks = fmt::format("needs {}, which {} does not know", names(b.missing), s);
+  if (!b.missing.empty()) lacks = fmt::format("but {} does not know {}", s, names(b.missing));
   if (!b.known_not_known.empty()) {
-    if (!lacks.empty()) lacks += ", and ";
-    lacks += fmt::format("needs nothing to be known of {}, but {} knows it", names(b.known_not_known), s);
+    lacks += fmt::format("{}{} knows {}, which the rule tests with notₖ", lacks.empty() ? "but " : ", and ", s,
+                         names(b.known_not_known));
   }
-  if (lacks.empty()) lacks = fmt::format("needs an ∀ or ∃ part that {} does not know", s);
+  if (lacks.empty()) lacks = fmt::format("but {} does not know its ∀ or ∃ part", s);
   switch (b.kind) {
-    case Blocked::Kind::rule: return "the rule " + lacks;
-    case Blocked::Kind::definition: return fmt::format("the definition of `{}` {}", model_.concept_name(*b.concept_id), lacks);
+    case Blocked::Kind::rule: return "the rule, " + lacks;
+    case Blocked::Kind::definition: return fmt::format("the definition of `{}`, {}", model_.concept_name(*b.concept_id), lacks);
     case Blocked::Kind::told: return fmt::format("every `{}` is one, but {} does not know `{}`", model_.concept_name(*b.concept_id), s,
                                                  model_.concept_name(*b.concept_id));
     case Blocked::Kind::effect:

@@ -21,11 +21,17 @@ std::vector<std::string> path_state_names(const kb::Model& model, const Replay& 
 
 void explain_clash(Diagnostic& d, const Replay& replay, const Renderer& renderer, const reasoner::Clash& clash) {
   const std::size_t last = replay.states().size() - 1;
-  for (ConceptId c : {clash.first, clash.second}) {
-    const Derivation why = derive(replay, last, c);
-    d.note(fmt::format("inconsistent because {}", renderer.sentence(why)), renderer.location(why));
+  for (const Derivation& why : derive(replay, last, {clash.first, clash.second})) {
+    // The initial state's own assertion is the diagnostic's snippet already.
+    if (why.kind != Derivation::Kind::initial || renderer.location(why) != d.loc) {
+      d.note(fmt::format("because {}", renderer.sentence(why)), renderer.location(why));
+    }
     for (const Derivation& premise : why.premises) {
-      d.note(fmt::format("... and {}", renderer.sentence(premise)), renderer.location(premise));
+      // What was only kept is shown where it was derived, which has a location.
+      const Derivation& shown = premise.kind == Derivation::Kind::kept ? premise.premises.front() : premise;
+      if (shown.kind != Derivation::Kind::repeated) {
+        d.note(fmt::format("where {}", renderer.sentence(shown)), renderer.location(shown));
+      }
     }
   }
 }

@@ -5,6 +5,9 @@
 //                                             ($OUT: a fresh output directory)
 //   tests/diagnostics/<case>/expected.stderr  what tinoc prints on standard error
 //   tests/diagnostics/<case>/expected.code    its exit code
+//   tests/diagnostics/<case>/expected.stdout  (optional) what it prints on standard
+//                                             output, for --explain and --dump-after;
+//                                             `touch` it before blessing a new case
 //
 // tinoc runs in the case's folder, so locations read `input.kb:3:7`. With
 // TINO_BLESS=1 the expected files are rewritten from what tinoc prints
@@ -58,14 +61,24 @@ TEST_CASE("every golden diagnostic case prints what its expected.stderr says, wi
     fs::remove_all(out);
     std::string args = fs::exists(dir / "args") ? trimmed(tino::test::read_file(dir / "args")) : "--check";
     replace_all(args, "$OUT", out.string());
-    // Standard error only: the subshell's stdout goes nowhere.
+    // Standard error is the output compared; standard output goes to a file,
+    // compared only when the case has an expected.stdout.
+    const fs::path stdout_path = fs::temp_directory_path() / ("tino-golden-" + name + ".stdout");
     tino::test::CommandResult run = tino::test::run_command(
-        fmt::format("(cd '{}' && '{}' input.kb {} 2>&1 >/dev/null)", dir.string(), TINOC_PATH, args));
+        fmt::format("(cd '{}' && '{}' input.kb {} 2>&1 >'{}')", dir.string(), TINOC_PATH, args, stdout_path.string()));
     fs::remove_all(out);
+    const bool compares_stdout = fs::exists(dir / "expected.stdout");
+    const std::string printed = tino::test::read_file(stdout_path);
+    fs::remove(stdout_path);
     if (bless) {
       write(dir / "expected.stderr", run.output);
       write(dir / "expected.code", fmt::format("{}\n", run.code));
+      if (compares_stdout) write(dir / "expected.stdout", printed);
     } else {
+      if (compares_stdout) {
+        CHECK_MESSAGE(printed == tino::test::read_file(dir / "expected.stdout"),
+                      name << ": standard output differs from expected.stdout:\n" << printed);
+      }
       REQUIRE_MESSAGE(fs::exists(dir / "expected.stderr"), name << ": no expected.stderr; run scripts/bless-diagnostics.sh");
       CHECK_MESSAGE(run.output == tino::test::read_file(dir / "expected.stderr"),
                     name << ": standard error differs from expected.stderr:\n" << run.output);
