@@ -46,6 +46,17 @@ void replace_all(std::string& text, std::string_view from, std::string_view to) 
   }
 }
 
+// The time a plan took is the one thing of standard output that varies
+// between runs: `time: 0.281 ms (...)` reads `time: * ms (...)`.
+std::string without_times(std::string text) {
+  for (std::size_t at = text.find("time: "); at != std::string::npos; at = text.find("time: ", at + 1)) {
+    if (at > 0 && text[at - 1] != '\n') continue;
+    const std::size_t end = text.find(" ms", at);
+    if (end != std::string::npos && end < text.find('\n', at)) text.replace(at + 6, end - at - 6, "*");
+  }
+  return text;
+}
+
 }  // namespace
 
 TEST_CASE("every golden diagnostic case prints what its expected.stderr says, with its exit code") {
@@ -68,7 +79,7 @@ TEST_CASE("every golden diagnostic case prints what its expected.stderr says, wi
         fmt::format("(cd '{}' && '{}' input.kb {} 2>&1 >'{}')", dir.string(), TINOC_PATH, args, stdout_path.string()));
     fs::remove_all(out);
     const bool compares_stdout = fs::exists(dir / "expected.stdout");
-    const std::string printed = tino::test::read_file(stdout_path);
+    const std::string printed = without_times(tino::test::read_file(stdout_path));
     fs::remove(stdout_path);
     if (bless) {
       write(dir / "expected.stderr", run.output);
