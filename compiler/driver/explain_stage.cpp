@@ -105,19 +105,11 @@ class QueryRun {
     std::vector<std::string> names = explain::path_state_names(model_, replay, "");
     std::optional<foe::StateId> at = 0;
     for (std::size_t i = 0; i < replay.states().size(); ++i) {
-      if (i > 0 && at) {
-        at.reset();
-        if (foe_.expand(names_state_)) {
-          for (const foe::Edge& edge : foe_.state(names_state_).edges) {
-            if (edge.role == path[i - 1]) at = edge.target;
-          }
-        }
-      }
+      if (i > 0) at = at ? successor(*at, path[i - 1]) : std::nullopt;
       if (!at) {
         if (replay.states()[i].knowledge.clash) names[i] = "the inconsistent state";
         continue;
       }
-      names_state_ = *at;
       names[i] = foe::Foe::state_name(*at);
       if (foe_.state(*at).knowledge.description != replay.states()[i].knowledge.description) {
         compilation_.diagnostics()
@@ -130,6 +122,15 @@ class QueryRun {
       report_foe_problem(foe_, init_, compilation_.sources(), compilation_.diagnostics());
     }
     return names;
+  }
+
+  // The FOE's successor of `from` by `role`, expanding `from` if need be.
+  std::optional<foe::StateId> successor(foe::StateId from, kb::RoleId role) {
+    if (!foe_.expand(from)) return std::nullopt;
+    for (const foe::Edge& edge : foe_.state(from).edges) {
+      if (edge.role == role) return edge.target;
+    }
+    return std::nullopt;
   }
 
   std::string cannot_take(const std::string& text, const explain::Replay& replay, const explain::Renderer& renderer,
@@ -154,7 +155,6 @@ class QueryRun {
   const kb::Model& model_;
   const kb::Expr& init_;
   foe::Foe& foe_;
-  foe::StateId names_state_ = 0;
   bool reported_ = false;
 };
 

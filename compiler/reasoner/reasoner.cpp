@@ -54,8 +54,9 @@ const ClosureTrace::Kappa* ClosureTrace::find_kappa(RoleId role) const {
 // One closure computation: a worklist over newly known concepts. Each
 // closure owns its containers, so closures may nest (normalising an ALL
 // filler while closing a state). With a trace it also records why each part
-// is there: `origin_` is what is being applied, set only when tracing, so
-// that an untraced closure pays one predictable branch per new part.
+// is there: `origin_` is what is being applied. Tracing is a template
+// parameter, so that the closures planning runs are the untraced code exactly.
+template <bool Traced>
 class Reasoner::Closure {
  public:
   Closure(Reasoner& reasoner, bool with_rules, Knowledge* knowledge, ClosureTrace* trace)
@@ -70,7 +71,7 @@ class Reasoner::Closure {
       while (!worklist_.empty()) {
         ConceptId c = worklist_.back();
         worklist_.pop_back();
-        if (trace_) origin_ = {Origin::Kind::told, c};
+        if constexpr (Traced) origin_ = {Origin::Kind::told, c};
         apply(r_.told(c).parts);
         for (std::uint32_t d : r_.definitions_by_atom_[c]) try_definition(d);
         if (with_rules_) {
@@ -87,7 +88,7 @@ class Reasoner::Closure {
   void add_atom(ConceptId c) {
     if (!sorted_insert(nf_.atoms, c)) return;
     worklist_.push_back(c);
-    if (trace_) trace_->atoms.push_back({c, origin_});
+    if constexpr (Traced) trace_->atoms.push_back({c, origin_});
     if (knowledge_ && !knowledge_->clash) {
       for (ConceptId other : r_.disjoint_with_[c]) {
         if (nf_.contains(other)) {
@@ -103,7 +104,7 @@ class Reasoner::Closure {
   }
 
   void merge_all(RoleId role, NfId filler) {
-    if (trace_) trace_->alls.push_back({role, filler, origin_});
+    if constexpr (Traced) trace_->alls.push_back({role, filler, origin_});
     auto it = std::lower_bound(nf_.alls.begin(), nf_.alls.end(), role,
                                [](const auto& entry, RoleId r) { return entry.first < r; });
     if (it != nf_.alls.end() && it->first == role) {
@@ -122,7 +123,9 @@ class Reasoner::Closure {
     for (ConceptId c : conclusion.atoms) add_atom(c);
     if (knowledge_) {
       for (RoleId role : conclusion.kappas) {
-        if (sorted_insert(knowledge_->executable, role) && trace_) trace_->kappas.push_back({role, origin_});
+        if (sorted_insert(knowledge_->executable, role)) {
+          if constexpr (Traced) trace_->kappas.push_back({role, origin_});
+        }
       }
     }
   }
@@ -149,7 +152,7 @@ class Reasoner::Closure {
   void try_definition(std::uint32_t d) {
     if (nf_.contains(r_.definition_concept_[d])) return;
     if (!holds(r_.definitions_[d].lhs)) return;
-    if (trace_) origin_ = {Origin::Kind::definition, r_.definitions_[d].source};
+    if constexpr (Traced) origin_ = {Origin::Kind::definition, r_.definitions_[d].source};
     apply(r_.definitions_[d].rhs);
   }
 
@@ -157,7 +160,7 @@ class Reasoner::Closure {
     if (sorted_contains(fired_, rule)) return;
     if (!holds(r_.rules_[rule].lhs)) return;
     sorted_insert(fired_, rule);
-    if (trace_) origin_ = {Origin::Kind::rule, r_.rules_[rule].source};
+    if constexpr (Traced) origin_ = {Origin::Kind::rule, r_.rules_[rule].source};
     apply(r_.rules_[rule].rhs);
   }
 
@@ -180,7 +183,7 @@ class Reasoner::Closure {
     sort_unique(candidates);
     for (std::uint32_t rule : candidates) {
       if (!holds(r_.epistemic_rules_[rule].lhs)) continue;
-      if (trace_) origin_ = {Origin::Kind::rule, r_.epistemic_rules_[rule].source};
+      if constexpr (Traced) origin_ = {Origin::Kind::rule, r_.epistemic_rules_[rule].source};
       apply(r_.epistemic_rules_[rule].rhs);
     }
   }
@@ -320,7 +323,8 @@ const Reasoner::Told& Reasoner::told(ConceptId c) {
 
 NormalForm Reasoner::close_description(const NormalForm& seed, bool with_rules, Knowledge* knowledge,
                                        ClosureTrace* trace) {
-  return Closure(*this, with_rules, knowledge, trace).run(seed);
+  if (trace != nullptr) return Closure<true>(*this, with_rules, knowledge, trace).run(seed);
+  return Closure<false>(*this, with_rules, knowledge, nullptr).run(seed);
 }
 
 NfId Reasoner::normalize(const kb::Expr& expr) {

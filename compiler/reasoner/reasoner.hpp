@@ -159,6 +159,7 @@ class Reasoner {
     bool ready = false;
     Conclusion parts;  // what knowing the concept adds
   };
+  template <bool Traced>
   class Closure;
 
   std::vector<std::pair<RoleId, NfId>> normalized_alls(const kb::Expr& expr);
