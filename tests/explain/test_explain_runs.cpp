@@ -50,7 +50,8 @@ TEST_CASE("--explain numbers states as the plan of the same run does") {
   for (const auto& [state, action] : actions) {
     // Every action the plan takes is executable in the state it takes it in.
     CAPTURE(action);
-    CHECK(explained.output.find(fmt::format("`{}` is executable in s{}", action, state)) != std::string::npos);
+    const std::string name = state == 0 ? std::string("init") : fmt::format("s{}", state);
+    CHECK(explained.output.find(fmt::format("`{}` is executable in {}", action, name)) != std::string::npos);
   }
   fs::remove_all(out);
 }
