@@ -18,6 +18,7 @@
 #include "ring100_activities.hpp"
 #include "ring_lockstep.hpp"
 #include "sim/sim_server.hpp"
+#include "support/mission_speed.hpp"
 #include "support/run_command.hpp"
 
 using namespace tino;
@@ -33,7 +34,7 @@ namespace {
 constexpr sim::Pose2 kStart = test::kRingStart;
 constexpr const char* kActivity = "COND_PLAN_FOR_Room100";
 constexpr const char* kGoalRoom = "Room100";
-constexpr double kSpeed = 15;  // as the mission tests run: at 20 a loaded machine starves the robot program of SIPs
+constexpr double kSpeed = test::mission_speed(15);  // as the mission tests run: at 20 a loaded machine starves the robot program of SIPs
 
 const map::Map& ring_map() {
   static const map::Map map = map::load_map(RING_MAP);

@@ -12,6 +12,7 @@
 #include "pioneer/link.hpp"
 #include "robot/controller.hpp"
 #include "sim/sim_server.hpp"
+#include "support/mission_speed.hpp"
 
 namespace tino::test {
 
@@ -94,7 +95,8 @@ MissionRun fly(const Mission& mission) {
   options.start = start;
   sim::ServerOptions server;
   server.port = 0;
-  server.speed = mission.speed;
+  const double speed = test::mission_speed(mission.speed);
+  server.speed = speed;
   server.log = quiet("sim");
   sim::SimServer simulator(
       sim::Simulation(sim::World(map), *pioneer::find_robot_params("pion1m"), scenario_of(mission.world), options),
@@ -113,7 +115,7 @@ MissionRun fly(const Mission& mission) {
   robot::RunLimits limits;
   limits.max_cycles = static_cast<std::uint64_t>(mission.max_robot_s * 10);
   // Three times what the robot time needs at this speed, and never less than a minute (ASan, a loaded machine).
-  limits.max_wall = std::chrono::seconds(60 + static_cast<int>(3 * mission.max_robot_s / mission.speed));
+  limits.max_wall = std::chrono::seconds(60 + static_cast<int>(3 * mission.max_robot_s / speed));
   MissionRun run;
   const double robot_began_s = simulator.snapshot().time_s;
   const auto began = std::chrono::steady_clock::now();

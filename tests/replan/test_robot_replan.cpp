@@ -10,6 +10,7 @@
 
 #include "map/map.hpp"
 #include "sim/sim_server.hpp"
+#include "support/mission_speed.hpp"
 #include "support/run_command.hpp"
 
 using namespace tino;
@@ -19,7 +20,7 @@ TEST_CASE("tino-robot: Corridor1 blocked before Door4, no plan is left, exit 1 w
   scenario.obstacles = {{{13700, 7000}, {14000, 9000}}};  // wall to wall, between RobotHome and Door4
   sim::ServerOptions server;
   server.port = 0;
-  server.speed = 20;
+  server.speed = tino::test::mission_speed(20);
   server.log = [](std::string_view) {};
   sim::SimServer simulator(sim::Simulation(sim::World(map::load_map(TINO_SOURCE_DIR "/kb/office.map")),
                                            *pioneer::find_robot_params("pion1m"), scenario, {}),
