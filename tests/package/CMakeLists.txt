@@ -5,7 +5,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 tino_add_test(tino_package_tests
   SOURCES main.cpp test_package.cpp test_depfile.cpp
   LIBS tino_sim_core nlohmann_json::nlohmann_json fmt::fmt
-  LABELS package)
+  LABELS package mission)
 # `cmake --install` needs every installed target built.
 add_dependencies(tino_package_tests tinoc tino-sim tino-drive tino-robot)
 # The example is built the way this tree was: same compiler and launcher, and

@@ -20,6 +20,7 @@
 #include "support/files.hpp"
 #include "map/map.hpp"
 #include "sim/sim_server.hpp"
+#include "support/mission_speed.hpp"
 #include "support/run_command.hpp"
 
 namespace fs = std::filesystem;
@@ -71,7 +72,7 @@ std::unique_ptr<sim::SimServer> simulator(const map::Map& map, const std::map<st
   for (const auto& [door, open] : doors) scenario.doors.push_back({door, open});
   sim::ServerOptions server;
   server.port = 0;
-  server.speed = 20;
+  server.speed = test::mission_speed(20);
   server.log = [](std::string_view) {};
   auto s = std::make_unique<sim::SimServer>(
       sim::Simulation(sim::World(map), *pioneer::find_robot_params("pion1m"), scenario, {}), server);
@@ -118,6 +119,13 @@ TEST_CASE("package: examples/lab built against the installed Tino reaches its go
     const auto r = test::run_command(fmt::format("{} -r tcp:127.0.0.1:{} -a COND_PLAN_FOR_Docked --max-time 300",
                                                  quoted(build / "lab-robot"), sim->port()));
     MESSAGE(r.output);
+    // The run's picture, named by its world (lab-FrontDoor-open-BackDoor-closed.svg).
+    std::string svg_name = "lab";
+    for (const auto& [door, open] : doors) svg_name += fmt::format("-{}-{}", door, open ? "open" : "closed");
+    sim->with_simulation([&](sim::Simulation& s) {
+      std::ofstream(fs::path(TINO_BINARY_DIR) / "tests/package" / (svg_name + ".svg"))
+          << sim::render_svg(s.world(), s.recorder(), s.params().radius_mm);
+    });
     const auto truth = sim->snapshot().truth.pose;
     const bool in_lab = map.find_room("Lab")->contains({truth.x_mm, truth.y_mm});
     CAPTURE(truth.x_mm);
