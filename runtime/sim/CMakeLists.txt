@@ -2,7 +2,7 @@
 # program. Depends on the shared packet code and tino_map only, never on the link.
 add_library(tino_sim_core
   world.cpp diff_drive.cpp sonar_model.cpp photocell.cpp gripper_model.cpp scenario.cpp recorder.cpp simulation.cpp
-  protocol_session.cpp sim_server.cpp)
+  protocol_session.cpp sim_server.cpp tcp_listener.cpp)
 target_include_directories(tino_sim_core PUBLIC ${PROJECT_SOURCE_DIR}/runtime)
 target_link_libraries(tino_sim_core PUBLIC tino_pioneer_protocol tino_map Threads::Threads)
 

@@ -7,6 +7,7 @@
 #include <boost/asio.hpp>
 #include <fmt/format.h>
 
+#include "sim/tcp_listener.hpp"
 #include "stereo/frame_stream.hpp"
 
 namespace tino::sim {
@@ -113,16 +114,7 @@ CameraStream::~CameraStream() { stop(); }
 
 void CameraStream::start() {
   auto& i = *impl_;
-  boost::system::error_code ec;
-  const auto address = asio::ip::make_address(i.options.host, ec);
-  if (ec) throw std::runtime_error(fmt::format("camera: `{}` is not an IP address", i.options.host));
-  const tcp::endpoint endpoint(address, static_cast<unsigned short>(i.options.port));
-  i.acceptor.emplace(i.io);
-  i.acceptor->open(endpoint.protocol(), ec);
-  if (!ec) i.acceptor->set_option(tcp::acceptor::reuse_address(true), ec);
-  if (!ec) i.acceptor->bind(endpoint, ec);
-  if (!ec) i.acceptor->listen(asio::socket_base::max_listen_connections, ec);
-  if (ec) throw std::runtime_error(fmt::format("camera: cannot listen on {}:{}: {}", i.options.host, i.options.port, ec.message()));
+  i.acceptor.emplace(listen_tcp(i.io, i.options.host, i.options.port, "camera: "));
   port_ = i.acceptor->local_endpoint().port();
   i.accept();
   i.thread = std::thread([&i] {

@@ -15,6 +15,7 @@
 #include <fmt/format.h>
 
 #include "sim/protocol_session.hpp"
+#include "sim/tcp_listener.hpp"
 
 namespace tino::sim {
 
@@ -199,16 +200,7 @@ SimServer::~SimServer() { stop(); }
 void SimServer::start() {
   auto& i = *impl_;
   if (i.options.port >= 0) {
-    boost::system::error_code ec;
-    const auto address = asio::ip::make_address(i.options.host, ec);
-    if (ec) throw std::runtime_error(fmt::format("`{}` is not an IP address", i.options.host));
-    const tcp::endpoint endpoint(address, static_cast<unsigned short>(i.options.port));
-    i.acceptor.emplace(i.io);
-    i.acceptor->open(endpoint.protocol(), ec);
-    if (!ec) i.acceptor->set_option(tcp::acceptor::reuse_address(true), ec);
-    if (!ec) i.acceptor->bind(endpoint, ec);
-    if (!ec) i.acceptor->listen(asio::socket_base::max_listen_connections, ec);
-    if (ec) throw std::runtime_error(fmt::format("cannot listen on {}:{}: {}", i.options.host, i.options.port, ec.message()));
+    i.acceptor.emplace(listen_tcp(i.io, i.options.host, i.options.port));
     port_ = i.acceptor->local_endpoint().port();
     i.accept();
   }
