@@ -50,12 +50,14 @@ bool visible(map::Point sensor, map::Point where, const MapWall& target, const s
 
 }  // namespace
 
-Localiser::Localiser(const map::Map& map, LocaliserOptions options) : walls_(map), options_(options) {}
+Localiser::Localiser(const map::Map& map, LocaliserOptions options)
+    : walls_(map), options_(options), relocaliser_(options.relocaliser) {}
 
 void Localiser::set_enabled(bool on) {
   if (on && !options_.enabled) {
     filter_.reset();
     echoes_.clear();
+    relocaliser_ = Relocaliser(options_.relocaliser);
   }
   options_.enabled = on;
 }
@@ -83,6 +85,12 @@ behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
 
   const behaviors::Pose before_echoes = filter_->pose();
   if (options_.echo_updates) correct_from_echoes(lps);
+  if (relocaliser_.options().enabled) {
+    std::vector<RecentEcho> fresh;
+    for (const auto& sonar : lps.sonars())
+      if (sonar.echo && sonar.fresh) fresh.push_back({{sonar.sensor.x, sonar.sensor.y}, sonar.heading_rad, sonar.range_mm});
+    if (relocaliser_.lost(walls_, filter_->pose(), fresh, distance, turn)) relocalise(lps.cycle());
+  }
   move_echoes(before_echoes);
   remember_echoes(lps);
   if (options_.segment_updates && lps.cycle() >= last_extraction_ + options_.update_every &&
@@ -159,6 +167,21 @@ void Localiser::correct_from_echoes(const behaviors::Lps& lps) {
     ++last_step_.echoes_used;
     ++corrections_;
   }
+}
+
+void Localiser::relocalise(std::uint64_t cycle) {
+  last_step_.searched = true;
+  const behaviors::Pose estimate = filter_->pose();
+  const std::uint64_t since = cycle > options_.relocaliser.search_window_cycles ? cycle - options_.relocaliser.search_window_cycles : 0;
+  std::vector<RecentEcho> recent;
+  for (const auto& echo : echoes_) {
+    if (echo.cycle <= since) continue;
+    const map::Point where = relative(estimate, echo.point.where), sensor = relative(estimate, echo.point.sensor);
+    recent.push_back({sensor, behaviors::normalise_angle(echo.point.beam_rad - estimate.th_rad),
+                      std::hypot(where.x - sensor.x, where.y - sensor.y)});
+  }
+  last_step_.relocalised = relocaliser_.search(walls_, estimate, recent);
+  if (last_step_.relocalised) filter_->reset_pose(last_step_.relocalised->pose, last_step_.relocalised->covariance);
 }
 
 void Localiser::correct_from_walls(std::uint64_t cycle) {

@@ -16,6 +16,7 @@
 #include "behaviors/lps.hpp"
 #include "localisation/map_walls.hpp"
 #include "localisation/pose_filter.hpp"
+#include "localisation/relocaliser.hpp"
 #include "localisation/wall_extraction.hpp"
 #include "map/map.hpp"
 
@@ -46,6 +47,8 @@ struct LocaliserOptions {
   ExtractionOptions extraction;
 
   FilterOptions filter;
+  // Recovery when the estimate is lost (relocaliser.hpp).
+  RelocaliserOptions relocaliser;
 };
 
 // What the last cycle did, for logs and tests.
@@ -55,6 +58,8 @@ struct LocaliserStep {
   int walls_rejected = 0;   // outside every gate, or ambiguous
   int echoes_used = 0;
   int echoes_rejected = 0;  // no wall in the beam at that range, or outside the gate
+  bool searched = false;    // the estimate looked lost: poses around it were scored
+  std::optional<Relocalisation> relocalised;  // the search's pose, when the filter was reset to it
 };
 
 class Localiser {
@@ -74,6 +79,7 @@ class Localiser {
   const std::optional<PoseFilter>& filter() const { return filter_; }
   const LocaliserStep& last_step() const { return last_step_; }
   std::uint64_t corrections() const { return corrections_; }
+  const Relocaliser& relocaliser() const { return relocaliser_; }
 
  private:
   struct Echo {
@@ -83,6 +89,7 @@ class Localiser {
   void remember_echoes(const behaviors::Lps& lps);
   void correct_from_walls(std::uint64_t cycle);
   void correct_from_echoes(const behaviors::Lps& lps);
+  void relocalise(std::uint64_t cycle);
   // The rigid motion from the estimate `before` to the current one, applied to the echoes.
   void move_echoes(const behaviors::Pose& before);
 
@@ -93,6 +100,7 @@ class Localiser {
   std::deque<Echo> echoes_;
   double travel_since_extraction_mm_ = 0, turn_since_extraction_rad_ = 0;
   std::uint64_t last_extraction_ = 0;
+  Relocaliser relocaliser_;
   LocaliserStep last_step_;
   std::uint64_t corrections_ = 0;
   double max_range_mm_ = 5000;

@@ -104,6 +104,15 @@ std::optional<RangeInnovation> PoseFilter::innovation(const SonarReading& readin
   return result;
 }
 
+void PoseFilter::reset_pose(behaviors::Pose pose, const Eigen::Matrix3d& covariance) {
+  state_(0) = pose.x_mm;
+  state_(1) = pose.y_mm;
+  state_(2) = behaviors::normalise_angle(pose.th_rad);
+  covariance_.topRightCorner<3, 2>().setZero();
+  covariance_.bottomLeftCorner<2, 3>().setZero();
+  covariance_.topLeftCorner<3, 3>() = covariance;
+}
+
 double PoseFilter::position_sigma_mm() const {
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> axes(covariance_.topLeftCorner<2, 2>());
   return std::sqrt(axes.eigenvalues().maxCoeff());

@@ -66,6 +66,9 @@ class PoseFilter {
                                             const map::Segment& wall) const;
   template <int N>
   void correct(const Innovation<N>& innovation);
+  // A relocalisation: the pose is `pose` with `covariance` (x, y, theta) and
+  // independent of the odometry scales, which keep what they have learnt.
+  void reset_pose(behaviors::Pose pose, const Eigen::Matrix3d& covariance);
 
   behaviors::Pose pose() const { return {state_(0), state_(1), state_(2)}; }
   const State& state() const { return state_; }

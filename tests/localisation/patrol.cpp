@@ -121,6 +121,10 @@ PatrolRun run_patrol(const map::Map& office, const PatrolOptions& options) {
   }
   lockstep.command({});
   run.corrections = controller.localiser().corrections();
+  const auto& relocaliser = controller.localiser().relocaliser();
+  run.relocaliser_searches = relocaliser.searches();
+  run.relocalisations = relocaliser.relocalisations();
+  run.lowest_inlier_share = relocaliser.lowest_inlier_share();
   return run;
 }
 

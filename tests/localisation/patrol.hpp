@@ -38,6 +38,10 @@ struct PatrolRun {
   std::string failure;         // the plan and step that failed, if one did
   std::vector<ErrorSample> errors;  // one per cycle
   std::uint64_t corrections = 0;
+  // The relocaliser (runtime/localisation/relocaliser.hpp): searches, resets,
+  // and the lowest share of echoes near a wall over its window.
+  std::uint64_t relocaliser_searches = 0, relocalisations = 0;
+  double lowest_inlier_share = 1;
   // The CPU time of each controller cycle and (with time_localisation) of
   // the localisation step in it, the thread's own, so that other processes
   // taking the core do not count; and the wall time of each cycle.

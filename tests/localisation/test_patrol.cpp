@@ -31,8 +31,10 @@ test::PatrolOptions five_percent(double sign, bool localisation) {
 }
 
 std::string summary(const test::PatrolRun& run) {
-  return fmt::format("{} cycles, worst {:.0f} mm and {:.2f} deg, {} corrections{}", run.errors.size(),
-                     run.max_position_mm(), run.max_heading_rad() * kDeg, run.corrections,
+  return fmt::format("{} cycles, worst {:.0f} mm and {:.2f} deg, {} corrections; relocaliser: {} searches, {} resets, "
+                     "at least {:.0f}% of a window's echoes near a wall{}",
+                     run.errors.size(), run.max_position_mm(), run.max_heading_rad() * kDeg, run.corrections,
+                     run.relocaliser_searches, run.relocalisations, run.lowest_inlier_share * 100,
                      run.failure.empty() ? "" : "; " + run.failure);
 }
 
@@ -46,6 +48,7 @@ TEST_CASE("localisation: three PATROL rounds with odometry 5% long in distance a
   CHECK(run.errors.size() > 4000);  // 3 rounds: about 10 minutes of robot time
   CHECK(run.max_position_mm() < kBoundMm);
   CHECK(run.max_heading_rad() < kBoundRad);
+  CHECK(run.relocaliser_searches == 0);  // a tracked estimate never looks lost
 }
 
 TEST_CASE("localisation: three PATROL rounds with odometry 5% short in distance and turn stay within 300 mm and 5 degrees") {
@@ -56,6 +59,7 @@ TEST_CASE("localisation: three PATROL rounds with odometry 5% short in distance 
   CHECK(run.errors.size() > 4000);
   CHECK(run.max_position_mm() < kBoundMm);
   CHECK(run.max_heading_rad() < kBoundRad);
+  CHECK(run.relocaliser_searches == 0);  // a tracked estimate never looks lost
 
   // The plot of this run against the same run on odometry alone, in the build tree.
   const auto without = test::run_patrol(test::office_map(), five_percent(-1, false));

@@ -7,7 +7,7 @@ tino_add_activities(tino_replan_lab_loop_activities KB lab-loop.kb WEAK)
 
 find_package(nlohmann_json 3.10 REQUIRED)
 tino_add_test(tino_replan_tests
-  SOURCES main.cpp test_knowledge.cpp test_onboard_planner.cpp test_replan_missions.cpp test_robot_replan.cpp
+  SOURCES main.cpp test_knowledge.cpp test_onboard_planner.cpp test_replan_missions.cpp test_relocalise_mission.cpp test_robot_replan.cpp
   LIBS tino_robot_runtime tino_replan tino_knowledge tino_codegen tino_plan tino_sim_core tino_office_activities tino_replan_lab_loop_activities
        nlohmann_json::nlohmann_json
   LABELS mission)

@@ -50,6 +50,8 @@ struct RunSetup {
   std::uint64_t max_cycles = 3000;
   // Called before each cycle with its number: a test may move the robot.
   std::function<void(std::uint64_t cycle, sim::Simulation&)> before_cycle;
+  // Called after each cycle: a test may compare the estimate with the truth.
+  std::function<void(std::uint64_t cycle, const sim::Simulation&, const robot::Controller&)> after_cycle;
 };
 
 inline MonitoredRun run_monitored(RunSetup setup) {
@@ -80,6 +82,7 @@ inline MonitoredRun run_monitored(RunSetup setup) {
   while (controller.running() && run.cycles < setup.max_cycles) {
     if (setup.before_cycle) setup.before_cycle(run.cycles, simulation);
     lockstep.command(controller.cycle(lockstep.advance()));
+    if (setup.after_cycle) setup.after_cycle(run.cycles, simulation, controller);
     ++run.cycles;
   }
   lockstep.command({});

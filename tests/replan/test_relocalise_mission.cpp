@@ -1,0 +1,98 @@
+// Issue 10 §3's fourth check: the simulator moves the robot a metre mid-run
+// (SIM_SET_POSE; the odometry does not notice). The localiser finds itself
+// lost, relocalises (runtime/localisation/relocaliser.hpp), the KA state
+// follows the corrected pose, and the mission reaches its goal; all checked
+// against the simulator's truth.
+#include <doctest/doctest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include "monitored_run.hpp"
+
+namespace tino::generated::office { const char* knowledge(); }
+
+using namespace tino;
+using activity::Outcome;
+
+namespace {
+
+const map::Map& office_map() {
+  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
+  return map;
+}
+
+double error_mm(const sim::Simulation& simulation, const robot::Controller& controller) {
+  const auto& truth = simulation.truth().pose;
+  const auto estimate = controller.lps().pose();
+  return std::hypot(truth.x_mm - estimate.x_mm, truth.y_mm - estimate.y_mm);
+}
+
+struct Disturbed {
+  test::MonitoredRun run;
+  double error_after_jump_mm = 0;       // the first cycle after the jump
+  std::uint64_t recovered_cycle = 0;     // the first cycle within 300 mm again (0: never)
+  double worst_after_recovery_mm = 0;    // from then to the end
+  std::uint64_t relocalisations = 0, searches = 0;
+  std::optional<localisation::Relocalisation> first;  // the first reset
+};
+
+// Room12 with both doors open; at `jump_cycle` the robot is put `dx`, `dy`
+// from where it truly is, its heading turned by `dth_deg`.
+Disturbed run_disturbed(std::uint64_t jump_cycle, double dx, double dy, int dth_deg) {
+  test::RunSetup setup{&office_map(), tino::generated::office::knowledge(), "COND_PLAN_FOR_Room12"};
+  setup.scenario.doors = {{"Door4", true}, {"Door8", true}};
+  Disturbed result;
+  setup.before_cycle = [&](std::uint64_t cycle, sim::Simulation& simulation) {
+    if (cycle != jump_cycle) return;
+    const auto& now = simulation.truth().pose;
+    simulation.set_true_pose({static_cast<std::int32_t>(std::lround(now.x_mm + dx)),
+                              static_cast<std::int32_t>(std::lround(now.y_mm + dy)),
+                              static_cast<std::int32_t>(std::lround(now.th_rad * 180 / M_PI)) + dth_deg});
+  };
+  setup.after_cycle = [&](std::uint64_t cycle, const sim::Simulation& simulation, const robot::Controller& controller) {
+    if (cycle < jump_cycle) return;
+    const double error = error_mm(simulation, controller);
+    if (cycle == jump_cycle) result.error_after_jump_mm = error;
+    if (result.recovered_cycle == 0 && cycle > jump_cycle && error < 300) result.recovered_cycle = cycle;
+    if (result.recovered_cycle != 0) result.worst_after_recovery_mm = std::max(result.worst_after_recovery_mm, error);
+    const auto& step = controller.localiser().last_step();
+    if (step.relocalised && !result.first) result.first = step.relocalised;
+    const auto& relocaliser = controller.localiser().relocaliser();
+    result.relocalisations = relocaliser.relocalisations();
+    result.searches = relocaliser.searches();
+  };
+  result.run = test::run_monitored(std::move(setup));
+  return result;
+}
+
+}  // namespace
+
+TEST_CASE("office Room12: the robot moved a metre in Corridor1 relocalises, the KA state follows, it reaches Room12") {
+  // At 4 s the robot drives west along Corridor1 from RobotHome; it is put
+  // 800 mm farther west and 600 mm north, across the corridor.
+  const auto disturbed = run_disturbed(40, -800, 600, 0);
+  const auto& run = disturbed.run;
+  INFO(run.transcript());
+  MESSAGE("searches ", disturbed.searches, ", relocalisations ", disturbed.relocalisations, ", recovered at cycle ",
+       disturbed.recovered_cycle, ", worst after ", disturbed.worst_after_recovery_mm, " mm");
+  CHECK(disturbed.error_after_jump_mm > 900);  // the jump was not noticed by the odometry
+  REQUIRE(disturbed.first);
+  // The reset's covariance says what the echoes could not tell: where along
+  // the corridor the robot is (x), not across it (y).
+  const double along_sigma = std::sqrt(disturbed.first->covariance(0, 0));
+  const double across_sigma = std::sqrt(disturbed.first->covariance(1, 1));
+  MESSAGE("first reset: ", disturbed.first->estimate_inlier_share, " of the echoes near a wall at the estimate, ",
+          disturbed.first->inlier_share, " at the new pose; sigma ", along_sigma, " mm along, ", across_sigma, " mm across");
+  CHECK(disturbed.first->estimate_inlier_share < 0.4);
+  CHECK(disturbed.first->inlier_share > 0.7);
+  CHECK(along_sigma > across_sigma);
+  REQUIRE(disturbed.recovered_cycle > 0);
+  CHECK(disturbed.recovered_cycle < 40 + 60);  // within 6 s of the jump
+  CHECK(disturbed.worst_after_recovery_mm < 300);
+  CHECK(run.outcome == Outcome::succeeded);
+  CHECK(test::inside(*office_map().find_room("Room12"), run.truth, 300));
+  // The KA state followed the corrected pose: it knew Room12 at the end, where the robot truly is.
+  CHECK(run.printed("knows Room12"));
+}
