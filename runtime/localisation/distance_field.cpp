@@ -50,9 +50,11 @@ DistanceField::DistanceField(const WallMap& walls, double cell_mm, double cap_mm
 }
 
 double DistanceField::distance(map::Point p) const {
-  const int c = static_cast<int>(std::lround((p.x - origin_.x) / cell_mm_));
-  const int r = static_cast<int>(std::lround((p.y - origin_.y) / cell_mm_));
-  if (c < 0 || r < 0 || c >= columns_ || r >= rows_) return cap_mm_;
+  // The nearest cell centre; a search reads millions of these, so no libm rounding.
+  const double u = (p.x - origin_.x) / cell_mm_ + 0.5, v = (p.y - origin_.y) / cell_mm_ + 0.5;
+  if (!(u >= 0 && v >= 0)) return cap_mm_;
+  const int c = static_cast<int>(u), r = static_cast<int>(v);
+  if (c >= columns_ || r >= rows_) return cap_mm_;
   return cells_[static_cast<std::size_t>(r) * static_cast<std::size_t>(columns_) + static_cast<std::size_t>(c)];
 }
 

@@ -15,9 +15,9 @@ bool Relocaliser::lost(const WallMap& walls, const behaviors::Pose& estimate, co
                        double distance_mm, double turn_rad) {
   if (!options_.enabled) return false;
   field(walls);
-  Sample sample{static_cast<int>(fresh.size()), 0, std::abs(distance_mm), std::abs(turn_rad)};
-  for (const auto& echo : fresh)
-    if (misfit_mm(estimate, echo) < options_.inlier_mm) ++sample.inliers;
+  const Score fit = score(estimate.point(), beam_ends(estimate.th_rad, fresh));
+  Sample sample{static_cast<int>(fresh.size()), static_cast<int>(std::lround(fit.inlier_share * static_cast<double>(fresh.size()))),
+                std::abs(distance_mm), std::abs(turn_rad)};
   window_.push_back(sample);
   if (window_.size() > options_.lost_window_cycles) window_.pop_front();
   if (wait_cycles_ > 0) {
@@ -41,31 +41,34 @@ bool Relocaliser::lost(const WallMap& walls, const behaviors::Pose& estimate, co
   return share < options_.lost_inlier_share;
 }
 
-double Relocaliser::misfit_mm(const behaviors::Pose& pose, const RecentEcho& echo) const {
-  const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad);
-  const map::Point sensor{pose.x_mm + c * echo.sensor.x - s * echo.sensor.y,
-                          pose.y_mm + s * echo.sensor.x + c * echo.sensor.y};
+std::vector<map::Point> Relocaliser::beam_ends(double heading_rad, const std::vector<RecentEcho>& echoes) const {
+  const double c = std::cos(heading_rad), s = std::sin(heading_rad);
   // A Polaroid reports the nearest echo anywhere in its lobe: the reading fits
   // a pose if a wall lies at its range along the axis or either edge.
-  const std::array<double, 3> offsets{-options_.beam_half_width_rad, 0.0, options_.beam_half_width_rad};
-  double nearest = options_.cost_cap_mm;
-  for (const double offset : offsets) {
-    const double angle = pose.th_rad + echo.beam_rad + offset;
-    nearest = std::min(nearest, field_->distance({sensor.x + echo.range_mm * std::cos(angle),
-                                                  sensor.y + echo.range_mm * std::sin(angle)}));
+  const std::array<double, kRays> offsets{-options_.beam_half_width_rad, 0.0, options_.beam_half_width_rad};
+  std::vector<map::Point> ends;
+  ends.reserve(echoes.size() * kRays);
+  for (const auto& echo : echoes) {
+    const map::Point sensor{c * echo.sensor.x - s * echo.sensor.y, s * echo.sensor.x + c * echo.sensor.y};
+    for (const double offset : offsets) {
+      const double angle = heading_rad + echo.beam_rad + offset;
+      ends.push_back({sensor.x + echo.range_mm * std::cos(angle), sensor.y + echo.range_mm * std::sin(angle)});
+    }
   }
-  return nearest;
+  return ends;
 }
 
-Relocaliser::Score Relocaliser::score(const behaviors::Pose& pose, const std::vector<RecentEcho>& echoes) const {
+Relocaliser::Score Relocaliser::score(map::Point at, const std::vector<map::Point>& ends) const {
   Score result;
   int inliers = 0;
-  for (const auto& echo : echoes) {
-    const double misfit = misfit_mm(pose, echo);
+  for (std::size_t i = 0; i < ends.size(); i += kRays) {
+    double misfit = options_.cost_cap_mm;
+    for (std::size_t ray = i; ray < i + kRays; ++ray)
+      misfit = std::min(misfit, field_->distance({at.x + ends[ray].x, at.y + ends[ray].y}));
     result.cost += misfit * misfit;
     if (misfit < options_.inlier_mm) ++inliers;
   }
-  const double n = static_cast<double>(std::max<std::size_t>(echoes.size(), 1));
+  const double n = static_cast<double>(std::max<std::size_t>(ends.size() / kRays, 1));
   result.cost /= n;
   result.inlier_share = inliers / n;
   return result;
@@ -86,13 +89,15 @@ std::optional<Relocalisation> Relocaliser::search(const WallMap& walls, const be
   auto grid = [&](const behaviors::Pose& centre, double radius_mm, double step_mm, double half_turn_rad, double step_rad) {
     const int steps = static_cast<int>(std::round(radius_mm / step_mm));
     const int turns = static_cast<int>(std::round(half_turn_rad / step_rad));
-    for (int i = -steps; i <= steps; ++i) {
-      for (int j = -steps; j <= steps; ++j) {
-        const map::Point at{centre.x_mm + i * step_mm, centre.y_mm + j * step_mm};
-        if (field_->distance(at) < options_.min_clearance_mm) continue;
-        for (int k = -turns; k <= turns; ++k) {
-          const behaviors::Pose pose{at.x, at.y, behaviors::normalise_angle(centre.th_rad + k * step_rad)};
-          scored.push_back({pose, score(pose, echoes)});
+    // Heading by heading: the beams' ends turn once, then move with the position.
+    for (int k = -turns; k <= turns; ++k) {
+      const double heading = behaviors::normalise_angle(centre.th_rad + k * step_rad);
+      const auto ends = beam_ends(heading, echoes);
+      for (int i = -steps; i <= steps; ++i) {
+        for (int j = -steps; j <= steps; ++j) {
+          const map::Point at{centre.x_mm + i * step_mm, centre.y_mm + j * step_mm};
+          if (field_->distance(at) < options_.min_clearance_mm) continue;
+          scored.push_back({{at.x, at.y, heading}, score(at, ends)});
         }
       }
     }
@@ -105,7 +110,7 @@ std::optional<Relocalisation> Relocaliser::search(const WallMap& walls, const be
   const std::size_t coarse_count = scored.size();
   grid(coarse.pose, options_.search_step_mm, options_.search_step_mm / 4, options_.search_step_rad, options_.search_step_rad / 4);
   const Candidate best = *std::min_element(scored.begin(), scored.end(), better);
-  const Score current = score(estimate, echoes);
+  const Score current = score(estimate.point(), beam_ends(estimate.th_rad, echoes));
 
   if (best.score.inlier_share < options_.min_inlier_share ||
       best.score.inlier_share < current.inlier_share + options_.min_inlier_gain ||

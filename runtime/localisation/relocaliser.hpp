@@ -105,9 +105,11 @@ class Relocaliser {
     double cost = 0;  // mean squared distance of the echoes to the walls, capped
     double inlier_share = 0;
   };
-  Score score(const behaviors::Pose& pose, const std::vector<RecentEcho>& echoes) const;
-  // How far the echo lies from the nearest wall at `pose` (capped).
-  double misfit_mm(const behaviors::Pose& pose, const RecentEcho& echo) const;
+  static constexpr std::size_t kRays = 3;  // the beam's axis and edges
+  // Where each echo's rays end, relative to the robot's position, at `heading_rad`.
+  std::vector<map::Point> beam_ends(double heading_rad, const std::vector<RecentEcho>& echoes) const;
+  // How well echoes ending at `ends` (from beam_ends) fit a robot at `at`.
+  Score score(map::Point at, const std::vector<map::Point>& ends) const;
   const DistanceField& field(const WallMap& walls);
 
   RelocaliserOptions options_;

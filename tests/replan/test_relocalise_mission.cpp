@@ -8,6 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <optional>
+#include <vector>
+
+#include <time.h>
 
 #include "monitored_run.hpp"
 
@@ -23,6 +26,13 @@ const map::Map& office_map() {
   return map;
 }
 
+// The thread's own CPU time: other processes taking the core do not count.
+double cpu_us() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) * 1e6 + static_cast<double>(now.tv_nsec) / 1e3;
+}
+
 double error_mm(const sim::Simulation& simulation, const robot::Controller& controller) {
   const auto& truth = simulation.truth().pose;
   const auto estimate = controller.lps().pose();
@@ -36,6 +46,9 @@ struct Disturbed {
   double worst_after_recovery_mm = 0;    // from then to the end
   std::uint64_t relocalisations = 0, searches = 0;
   std::optional<localisation::Relocalisation> first;  // the first reset
+  // CPU time of each cycle (simulator step and controller), with and without a search.
+  std::vector<double> ordinary_us, search_us;
+  double first_us = 0;
 };
 
 // Room12 with both doors open; at `jump_cycle` the robot is put `dx`, `dy`
@@ -44,7 +57,9 @@ Disturbed run_disturbed(std::uint64_t jump_cycle, double dx, double dy, int dth_
   test::RunSetup setup{&office_map(), tino::generated::office::knowledge(), "COND_PLAN_FOR_Room12"};
   setup.scenario.doors = {{"Door4", true}, {"Door8", true}};
   Disturbed result;
+  double cycle_start_us = 0;
   setup.before_cycle = [&](std::uint64_t cycle, sim::Simulation& simulation) {
+    cycle_start_us = cpu_us();
     if (cycle != jump_cycle) return;
     const auto& now = simulation.truth().pose;
     simulation.set_true_pose({static_cast<std::int32_t>(std::lround(now.x_mm + dx)),
@@ -52,6 +67,10 @@ Disturbed run_disturbed(std::uint64_t jump_cycle, double dx, double dy, int dth_
                               static_cast<std::int32_t>(std::lround(now.th_rad * 180 / M_PI)) + dth_deg});
   };
   setup.after_cycle = [&](std::uint64_t cycle, const sim::Simulation& simulation, const robot::Controller& controller) {
+    const double spent_us = cpu_us() - cycle_start_us;
+    // The first cycle also plans and builds the relocaliser's distance field.
+    if (cycle == 0) result.first_us = spent_us;
+    else (controller.localiser().last_step().searched ? result.search_us : result.ordinary_us).push_back(spent_us);
     if (cycle < jump_cycle) return;
     const double error = error_mm(simulation, controller);
     if (cycle == jump_cycle) result.error_after_jump_mm = error;
@@ -77,6 +96,10 @@ TEST_CASE("office Room12: the robot moved a metre in Corridor1 relocalises, the 
   INFO(run.transcript());
   MESSAGE("searches ", disturbed.searches, ", relocalisations ", disturbed.relocalisations, ", recovered at cycle ",
        disturbed.recovered_cycle, ", worst after ", disturbed.worst_after_recovery_mm, " mm");
+  auto ordinary = disturbed.ordinary_us;
+  std::sort(ordinary.begin(), ordinary.end());
+  MESSAGE("CPU per cycle: the first ", disturbed.first_us, " us, then median ", ordinary[ordinary.size() / 2],
+          " us, max ", ordinary.back(), " us; search cycles ", fmt::format("{}", fmt::join(disturbed.search_us, ", ")), " us");
   CHECK(disturbed.error_after_jump_mm > 900);  // the jump was not noticed by the odometry
   REQUIRE(disturbed.first);
   // The reset's covariance says what the echoes could not tell: where along
