@@ -119,3 +119,19 @@ TEST_CASE("office Room12: the robot moved a metre in Corridor1 relocalises, the 
   // The KA state followed the corrected pose: it knew Room12 at the end, where the robot truly is.
   CHECK(run.printed("knows Room12"));
 }
+
+TEST_CASE("office Room12: the robot moved 850 mm and turned 15 degrees at 12 s relocalises and reaches Room12") {
+  const auto disturbed = run_disturbed(120, 600, 600, -15);
+  const auto& run = disturbed.run;
+  INFO(run.transcript());
+  MESSAGE("searches ", disturbed.searches, ", relocalisations ", disturbed.relocalisations, ", recovered at cycle ",
+          disturbed.recovered_cycle, ", worst after ", disturbed.worst_after_recovery_mm, " mm");
+  CHECK(disturbed.error_after_jump_mm > 800);
+  CHECK(disturbed.relocalisations >= 1);
+  REQUIRE(disturbed.recovered_cycle > 0);
+  CHECK(disturbed.recovered_cycle < 120 + 60);
+  CHECK(disturbed.worst_after_recovery_mm < 300);
+  CHECK(run.outcome == Outcome::succeeded);
+  CHECK(test::inside(*office_map().find_room("Room12"), run.truth, 300));
+  CHECK(run.printed("knows Room12"));
+}
