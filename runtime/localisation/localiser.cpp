@@ -89,7 +89,7 @@ behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
     std::vector<RecentEcho> fresh;
     for (const auto& sonar : lps.sonars())
       if (sonar.echo && sonar.fresh) fresh.push_back({{sonar.sensor.x, sonar.sensor.y}, sonar.heading_rad, sonar.range_mm});
-    if (relocaliser_.lost(walls_, filter_->pose(), fresh, distance, turn)) relocalise(lps.cycle());
+    if (relocaliser_.lost(walls_, filter_->pose(), fresh, last_step_.echoes_used, distance, turn)) relocalise(lps.cycle());
   }
   move_echoes(before_echoes);
   remember_echoes(lps);

@@ -5,9 +5,11 @@
 // corrects the estimate through the beam model (beam_model.hpp). Optionally
 // (off by default, measured worse: docs/localisation.md) wall segments
 // extracted from the last two seconds of echoes (wall_extraction.hpp) are
-// matched to the map's lines and correct it too. The LPS is then relocated
-// to the estimate, so behaviors, doors and their approach points all come
-// from the corrected pose.
+// matched to the map's lines and correct it too. When the echoes stop
+// fitting the map where the estimate puts them, the relocaliser
+// (relocaliser.hpp) searches the poses around it and may reset the filter.
+// The LPS is then relocated to the estimate, so behaviors, doors and their
+// approach points all come from the corrected pose.
 
 #include <cstdint>
 #include <deque>

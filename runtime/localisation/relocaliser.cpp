@@ -12,13 +12,11 @@ const DistanceField& Relocaliser::field(const WallMap& walls) {
 }
 
 bool Relocaliser::lost(const WallMap& walls, const behaviors::Pose& estimate, const std::vector<RecentEcho>& fresh,
-                       double distance_mm, double turn_rad) {
+                       int echoes_used, double distance_mm, double turn_rad) {
   if (!options_.enabled) return false;
   field(walls);
   const Score fit = score(estimate.point(), beam_ends(estimate.th_rad, fresh));
-  Sample sample{static_cast<int>(fresh.size()), static_cast<int>(std::lround(fit.inlier_share * static_cast<double>(fresh.size()))),
-                std::abs(distance_mm), std::abs(turn_rad)};
-  window_.push_back(sample);
+  window_.push_back({static_cast<int>(fresh.size()), fit.inliers, echoes_used, std::abs(distance_mm), std::abs(turn_rad)});
   if (window_.size() > options_.lost_window_cycles) window_.pop_front();
   if (wait_cycles_ > 0) {
     --wait_cycles_;
@@ -29,6 +27,7 @@ bool Relocaliser::lost(const WallMap& walls, const behaviors::Pose& estimate, co
   for (const auto& each : window_) {
     total.echoes += each.echoes;
     total.inliers += each.inliers;
+    total.used += each.used;
     total.travel_mm += each.travel_mm;
     total.turn_rad += each.turn_rad;
   }
@@ -38,7 +37,7 @@ bool Relocaliser::lost(const WallMap& walls, const behaviors::Pose& estimate, co
   if (total.echoes < options_.lost_min_echoes) return false;
   const double share = static_cast<double>(total.inliers) / total.echoes;
   lowest_inlier_share_ = std::min(lowest_inlier_share_, share);
-  return share < options_.lost_inlier_share;
+  return share < options_.lost_inlier_share && total.used <= options_.lost_max_used_share * total.echoes;
 }
 
 std::vector<map::Point> Relocaliser::beam_ends(double heading_rad, const std::vector<RecentEcho>& echoes) const {
@@ -60,17 +59,16 @@ std::vector<map::Point> Relocaliser::beam_ends(double heading_rad, const std::ve
 
 Relocaliser::Score Relocaliser::score(map::Point at, const std::vector<map::Point>& ends) const {
   Score result;
-  int inliers = 0;
   for (std::size_t i = 0; i < ends.size(); i += kRays) {
     double misfit = options_.cost_cap_mm;
     for (std::size_t ray = i; ray < i + kRays; ++ray)
       misfit = std::min(misfit, field_->distance({at.x + ends[ray].x, at.y + ends[ray].y}));
     result.cost += misfit * misfit;
-    if (misfit < options_.inlier_mm) ++inliers;
+    if (misfit < options_.inlier_mm) ++result.inliers;
   }
   const double n = static_cast<double>(std::max<std::size_t>(ends.size() / kRays, 1));
   result.cost /= n;
-  result.inlier_share = inliers / n;
+  result.inlier_share = result.inliers / n;
   return result;
 }
 

@@ -31,9 +31,13 @@ struct RelocaliserOptions {
   // echoes in ordinary runs (slanted walls, corners, door gaps: 96% of a
   // window's echoes at times in PATROL), while almost every echo still lies
   // near some wall of the map.
+  // And the filter itself used at most `lost_max_used_share` of them: an
+  // obstacle the map does not know (a box across a corridor) makes the
+  // echoes ahead misfit, but the walls beside it still pass the filter's gate.
   std::uint64_t lost_window_cycles = 20;   // 2 s
   int lost_min_echoes = 30;
   double lost_inlier_share = 0.4;
+  double lost_max_used_share = 0.1;
   double lost_min_travel_mm = 150;
   double lost_min_turn_rad = 0.3;
   std::uint64_t retry_cycles = 10;         // between two searches that found nothing better
@@ -83,7 +87,7 @@ class Relocaliser {
   // Each cycle, with the cycle's fresh echoes in the estimate's frame and the
   // odometry's step: whether the estimate looks lost and a search is due.
   bool lost(const WallMap& walls, const behaviors::Pose& estimate, const std::vector<RecentEcho>& fresh,
-            double distance_mm, double turn_rad);
+            int echoes_used, double distance_mm, double turn_rad);
   // The best pose around `estimate` for `echoes`, when it is clearly better
   // than `estimate`. Detection starts again afterwards either way.
   std::optional<Relocalisation> search(const WallMap& walls, const behaviors::Pose& estimate,
@@ -98,11 +102,12 @@ class Relocaliser {
 
  private:
   struct Sample {
-    int echoes = 0, inliers = 0;
+    int echoes = 0, inliers = 0, used = 0;
     double travel_mm = 0, turn_rad = 0;
   };
   struct Score {
     double cost = 0;  // mean squared distance of the echoes to the walls, capped
+    int inliers = 0;  // echoes near a wall
     double inlier_share = 0;
   };
   static constexpr std::size_t kRays = 3;  // the beam's axis and edges

@@ -67,7 +67,7 @@ TEST_CASE("relocaliser: at the true pose nothing is clearly better, and a search
   CHECK(relocaliser.relocalisations() == 0);
 }
 
-TEST_CASE("relocaliser: lost only when the echoes stay far from the walls for its window while the robot moves") {
+TEST_CASE("relocaliser: lost only when the echoes stay far from the walls and the filter uses next to none for its window while the robot moves") {
   const WallMap walls(test::office_map());
   const behaviors::Pose truth{12000, 4000, 30 * kDeg};
   const behaviors::Pose off{12700, 4700, 15 * kDeg};
@@ -75,16 +75,21 @@ TEST_CASE("relocaliser: lost only when the echoes stay far from the walls for it
   const std::uint64_t window = RelocaliserOptions{}.lost_window_cycles;
 
   Relocaliser tracking;
-  for (std::uint64_t cycle = 0; cycle < 3 * window; ++cycle) CHECK_FALSE(tracking.lost(walls, truth, echoes, 20, 0));
+  for (std::uint64_t cycle = 0; cycle < 3 * window; ++cycle) CHECK_FALSE(tracking.lost(walls, truth, echoes, 0, 20, 0));
   CHECK(tracking.lowest_inlier_share() > 0.9);
 
   Relocaliser standing;
-  for (std::uint64_t cycle = 0; cycle < 3 * window; ++cycle) CHECK_FALSE(standing.lost(walls, off, echoes, 0, 0));
+  for (std::uint64_t cycle = 0; cycle < 3 * window; ++cycle) CHECK_FALSE(standing.lost(walls, off, echoes, 0, 0, 0));
 
   Relocaliser moving;
   bool lost = false;
   std::uint64_t cycles = 0;
-  while (!lost && cycles < 3 * window) lost = moving.lost(walls, off, echoes, 20, 0), ++cycles;
+  while (!lost && cycles < 3 * window) lost = moving.lost(walls, off, echoes, 0, 20, 0), ++cycles;
   CHECK(lost);
   CHECK(cycles == window);  // not before a full window
+
+  // The filter still matching a few echoes a cycle (the walls beside an
+  // obstacle the map does not know): not lost.
+  Relocaliser matching;
+  for (std::uint64_t cycle = 0; cycle < 3 * window; ++cycle) CHECK_FALSE(matching.lost(walls, off, echoes, 3, 20, 0));
 }
