@@ -5,9 +5,11 @@
 // corrects the estimate through the beam model (beam_model.hpp). Optionally
 // (off by default, measured worse: docs/localisation.md) wall segments
 // extracted from the last two seconds of echoes (wall_extraction.hpp) are
-// matched to the map's lines and correct it too. The LPS is then relocated
-// to the estimate, so behaviors, doors and their approach points all come
-// from the corrected pose.
+// matched to the map's lines and correct it too. When the echoes stop
+// fitting the map where the estimate puts them, the relocaliser
+// (relocaliser.hpp) searches the poses around it and may reset the filter.
+// The LPS is then relocated to the estimate, so behaviors, doors and their
+// approach points all come from the corrected pose.
 
 #include <cstdint>
 #include <deque>
@@ -16,6 +18,7 @@
 #include "behaviors/lps.hpp"
 #include "localisation/map_walls.hpp"
 #include "localisation/pose_filter.hpp"
+#include "localisation/relocaliser.hpp"
 #include "localisation/wall_extraction.hpp"
 #include "map/map.hpp"
 
@@ -46,6 +49,8 @@ struct LocaliserOptions {
   ExtractionOptions extraction;
 
   FilterOptions filter;
+  // Recovery when the estimate is lost (relocaliser.hpp).
+  RelocaliserOptions relocaliser;
 };
 
 // What the last cycle did, for logs and tests.
@@ -55,6 +60,8 @@ struct LocaliserStep {
   int walls_rejected = 0;   // outside every gate, or ambiguous
   int echoes_used = 0;
   int echoes_rejected = 0;  // no wall in the beam at that range, or outside the gate
+  bool searched = false;    // the estimate looked lost: poses around it were scored
+  std::optional<Relocalisation> relocalised;  // the search's pose, when the filter was reset to it
 };
 
 class Localiser {
@@ -74,6 +81,7 @@ class Localiser {
   const std::optional<PoseFilter>& filter() const { return filter_; }
   const LocaliserStep& last_step() const { return last_step_; }
   std::uint64_t corrections() const { return corrections_; }
+  const Relocaliser& relocaliser() const { return relocaliser_; }
 
  private:
   struct Echo {
@@ -83,6 +91,7 @@ class Localiser {
   void remember_echoes(const behaviors::Lps& lps);
   void correct_from_walls(std::uint64_t cycle);
   void correct_from_echoes(const behaviors::Lps& lps);
+  void relocalise(std::uint64_t cycle);
   // The rigid motion from the estimate `before` to the current one, applied to the echoes.
   void move_echoes(const behaviors::Pose& before);
 
@@ -93,6 +102,7 @@ class Localiser {
   std::deque<Echo> echoes_;
   double travel_since_extraction_mm_ = 0, turn_since_extraction_rad_ = 0;
   std::uint64_t last_extraction_ = 0;
+  Relocaliser relocaliser_;
   LocaliserStep last_step_;
   std::uint64_t corrections_ = 0;
   double max_range_mm_ = 5000;
