@@ -21,11 +21,6 @@ using activity::Outcome;
 
 namespace {
 
-const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
-
 // The thread's own CPU time: other processes taking the core do not count.
 double cpu_us() {
   timespec now{};
@@ -54,7 +49,7 @@ struct Disturbed {
 // Room12 with both doors open; at `jump_cycle` the robot is put `dx`, `dy`
 // from where it truly is, its heading turned by `dth_deg`.
 Disturbed run_disturbed(std::uint64_t jump_cycle, double dx, double dy, int dth_deg) {
-  test::RunSetup setup{&office_map(), tino::generated::office::knowledge(), "COND_PLAN_FOR_Room12"};
+  test::RunSetup setup{&test::office_map(), tino::generated::office::knowledge(), "COND_PLAN_FOR_Room12"};
   setup.scenario.doors = {{"Door4", true}, {"Door8", true}};
   Disturbed result;
   double cycle_start_us = 0;
@@ -115,7 +110,7 @@ TEST_CASE("office Room12: the robot moved a metre in Corridor1 relocalises, the 
   CHECK(disturbed.recovered_cycle < 40 + 60);  // within 6 s of the jump
   CHECK(disturbed.worst_after_recovery_mm < 300);
   CHECK(run.outcome == Outcome::succeeded);
-  CHECK(test::inside(*office_map().find_room("Room12"), run.truth, 300));
+  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
   // The KA state followed the corrected pose: it knew Room12 at the end, where the robot truly is.
   CHECK(run.printed("knows Room12"));
 }
@@ -132,6 +127,6 @@ TEST_CASE("office Room12: the robot moved 850 mm and turned 15 degrees at 12 s r
   CHECK(disturbed.recovered_cycle < 120 + 60);
   CHECK(disturbed.worst_after_recovery_mm < 300);
   CHECK(run.outcome == Outcome::succeeded);
-  CHECK(test::inside(*office_map().find_room("Room12"), run.truth, 300));
+  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
   CHECK(run.printed("knows Room12"));
 }

@@ -16,10 +16,6 @@ using activity::Outcome;
 
 namespace {
 
-const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
 const map::Map& lab_map() {
   static const map::Map map = map::load_map(TINO_SOURCE_DIR "/examples/lab/lab.map");
   return map;
@@ -39,7 +35,7 @@ void check_sensing_matches_truth(const test::MonitoredRun& run) {
 }  // namespace
 
 TEST_CASE("office Room12: Door4 closes after it was sensed open, the robot replans and enters Room12 by Door8") {
-  test::RunSetup setup{&office_map(), tino::generated::office::knowledge(), "COND_PLAN_FOR_Room12"};
+  test::RunSetup setup{&test::office_map(), tino::generated::office::knowledge(), "COND_PLAN_FOR_Room12"};
   setup.scenario.doors = {{"Door4", true}, {"Door8", true}};
   // The sensing of Door4 ends at 10.7 s of robot time; EnterD4 lines up
   // on the spot before it drives into the gap.
@@ -56,7 +52,7 @@ TEST_CASE("office Room12: Door4 closes after it was sensed open, the robot repla
   CHECK(run.replans == 1);
   CHECK(ran(run, "EnterD8"));
   CHECK(run.outcome == Outcome::succeeded);
-  CHECK(test::inside(*office_map().find_room("Room12"), run.truth, 300));
+  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
   CHECK(run.truth.y_mm < 5000);  // came in by Door8, at the room's south side
 }
 
