@@ -9,16 +9,14 @@
 #include "behaviors/artifacts.hpp"
 #include "lockstep.hpp"
 #include "office_activities.hpp"
+#include "support/office_map.hpp"
 
 using namespace tino;
 using activity::Outcome;
 
 namespace {
 
-const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
+using test::office_map;
 
 struct Mission {
   Outcome outcome = Outcome::stopped;

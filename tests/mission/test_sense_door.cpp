@@ -15,16 +15,14 @@
 #include "activity/activity.hpp"
 #include "behaviors/artifacts.hpp"
 #include "lockstep.hpp"
+#include "support/office_map.hpp"
 
 using namespace tino;
 using activity::Outcome;
 
 namespace {
 
-const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
+using test::office_map;
 
 struct Start {
   std::string where;  // for the test's messages

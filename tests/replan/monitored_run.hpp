@@ -13,14 +13,9 @@
 
 #include "../mission/lockstep.hpp"
 #include "replan/replanner.hpp"
+#include "support/office_map.hpp"
 
 namespace tino::test {
-
-// The thesis's office, loaded once for the whole test program.
-inline const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
 
 struct Sensed {
   std::string proposition;

@@ -6,6 +6,7 @@
 
 #include "knowledge/knowledge_state.hpp"
 #include "replan/replanner.hpp"
+#include "support/office_map.hpp"
 
 namespace tino::generated::office { const char* knowledge(); }
 
@@ -13,10 +14,7 @@ using namespace tino;
 
 namespace {
 
-const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
+using test::office_map;
 
 }  // namespace
 

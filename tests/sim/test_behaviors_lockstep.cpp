@@ -17,6 +17,7 @@
 #include "mail_activities.hpp"
 #include "mission/lockstep.hpp"
 #include "surveillance_activities.hpp"
+#include "support/office_map.hpp"
 
 using namespace tino;
 using activity::Outcome;
@@ -25,10 +26,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
+using test::office_map;
 
 struct Run {
   Outcome outcome = Outcome::stopped;

@@ -11,6 +11,7 @@
 #include "sim/recorder.hpp"
 #include "sim/scenario.hpp"
 #include "sim/simulation.hpp"
+#include "support/office_map.hpp"
 
 using namespace tino;
 using namespace tino::sim;
@@ -20,10 +21,7 @@ namespace {
 
 constexpr double kDeg = std::numbers::pi / 180;
 
-const map::Map& office_map() {
-  static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
-  return map;
-}
+using test::office_map;
 
 Simulation at(Pose2 pose, Scenario scenario = {}) {
   SimulationOptions o;
