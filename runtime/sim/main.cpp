@@ -1,6 +1,7 @@
 // tino-sim: a simulated Pioneer serving the robot protocol over TCP and a
 // pseudo-terminal, in a 2D-Map world. See docs/pioneer.md.
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <numbers>
@@ -232,10 +233,13 @@ int main(int argc, char** argv) {
       fmt::print("tino-sim: serving on serial:{}\n", server.pty_link.empty() ? servers[0]->pty_path() : server.pty_link);
     fmt::print("tino-sim: {} robot{} in {}, speed x{}\n", specs.size(), several ? "s" : "", map_file, server.speed);
     std::fflush(stdout);
-    // SIGINT and SIGTERM end the simulation as --duration does (pictures and
-    // the last lines written): the exit code is still success.
+    // SIGINT, SIGTERM and a client's SIM_EXIT end the simulation as --duration
+    // does (pictures and the last lines written): the exit code is still success.
     const tino::program::Interrupts interrupts;
-    while (!interrupts.wait_for(std::chrono::milliseconds(1)) &&
+    const auto exit_requested = [&] {
+      return std::ranges::any_of(servers, [](const auto& s) { return s->exit_requested(); });
+    };
+    while (!interrupts.wait_for(std::chrono::milliseconds(1)) && !exit_requested() &&
            (duration <= 0 || servers[0]->snapshot().time_s < duration)) {
     }
     for (auto& s : servers) s->stop();

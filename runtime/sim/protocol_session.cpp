@@ -92,7 +92,9 @@ void ServerProtocol::handle(const pioneer::Packet& packet, std::vector<pioneer::
     case Command::batteryinfo:
       break;  // a Pioneer without smart batteries does not answer either
     case Command::sim_exit:
-      log_.log("sim_exit", "SIM_EXIT ignored: tino-sim ends on SIGINT or SIGTERM (or --duration)");
+      // MobileSim ends on it, and ARIA's scripts rely on that to stop a run.
+      exit_requested_ = true;
+      log_.always("SIM_EXIT: the client asked the simulator to end");
       break;
     default: robot_.command(cmd); break;
   }

@@ -36,6 +36,8 @@ class ServerProtocol {
   const pioneer::FaultCounters& framing() const { return decoder_.counters(); }
   // SIM_STAT 2: a SIMSTAT packet before each SIP, until SIM_STAT 0.
   bool sim_stat_each_cycle() const { return sim_stat_each_cycle_; }
+  // SIM_EXIT: the client asked the simulator to end, as MobileSim does.
+  bool exit_requested() const { return exit_requested_; }
   std::function<void(const pioneer::DecodedCommand&)> on_command;  // after the robot saw it
 
  private:
@@ -46,6 +48,7 @@ class ServerProtocol {
   ServerPhase phase_ = ServerPhase::sync0;
   Counters counters_;
   bool sim_stat_each_cycle_ = false;
+  bool exit_requested_ = false;
 };
 
 class ProtocolSession : public std::enable_shared_from_this<ProtocolSession> {

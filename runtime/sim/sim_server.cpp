@@ -40,6 +40,7 @@ struct SimServer::Impl {
   int pty_slave_fd = -1;
   std::thread thread;
   std::atomic<bool>* muted = nullptr;
+  std::atomic<bool>* exit_requested = nullptr;
 
   mutable std::mutex mutex;  // guards what other threads read
   SimSnapshot snapshot;
@@ -52,6 +53,7 @@ struct SimServer::Impl {
 
   void observe(const std::shared_ptr<ProtocolSession>& session) {
     session->protocol().on_command = [this](const pioneer::DecodedCommand& cmd) {
+      if (cmd.id == static_cast<std::uint8_t>(pioneer::Command::sim_exit)) *exit_requested = true;
       std::lock_guard lock(mutex);
       commands.push_back(cmd.id);
       if (commands.size() > 10000) commands.erase(commands.begin(), commands.begin() + 5000);
@@ -192,6 +194,7 @@ struct SimServer::Impl {
 SimServer::SimServer(Simulation simulation, ServerOptions options)
     : impl_(std::make_unique<Impl>(std::move(simulation), std::move(options))) {
   impl_->muted = &muted_;
+  impl_->exit_requested = &exit_requested_;
   if (impl_->options.speed <= 0) throw std::invalid_argument("the speed factor must be positive");
 }
 

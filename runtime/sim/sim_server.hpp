@@ -63,6 +63,8 @@ class SimServer {
   void set_muted(bool muted) { muted_ = muted; }
   std::vector<std::uint8_t> commands_received() const;
   std::uint64_t malformed_packets() const;  // framing faults + malformed + unknown, all sessions
+  // A client sent SIM_EXIT: the program serving this robot should end.
+  bool exit_requested() const { return exit_requested_; }
   // Runs `fn` on the simulation thread and waits for it.
   void with_simulation(const std::function<void(Simulation&)>& fn);
 
@@ -72,6 +74,7 @@ class SimServer {
   int port_ = -1;
   std::string pty_path_;
   std::atomic<bool> muted_{false};
+  std::atomic<bool> exit_requested_{false};
 };
 
 }  // namespace tino::sim

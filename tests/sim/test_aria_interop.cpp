@@ -5,6 +5,7 @@
 // accepts quietly. Without sockets: the ServerProtocol driven directly.
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -133,4 +134,13 @@ TEST_CASE("JOYINFO, SOUNDTOG, SAFETY_STATE_INFO and the gripper requests are acc
   s.simulation.advance_cycle();
   CHECK(replies[0].payload[1] == *s.simulation.sip().tail.analog_port);
   CHECK(s.send({pioneer::make_command(Command::gripper_request, 0)}).empty());
+}
+
+TEST_CASE("SIM_EXIT asks the simulator to end, as MobileSim does, and nothing else does") {
+  OpenServer s;
+  s.send({pioneer::make_command(Command::pulse), pioneer::make_command(Command::sim_stat)});
+  CHECK_FALSE(s.server.exit_requested());
+  s.send({pioneer::make_command(Command::sim_exit)});
+  CHECK(s.server.exit_requested());
+  CHECK(std::ranges::any_of(s.lines, [](const std::string& l) { return l.find("SIM_EXIT") != std::string::npos; }));
 }

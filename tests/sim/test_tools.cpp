@@ -12,6 +12,10 @@
 #include <utility>
 #include <vector>
 
+#include <boost/asio.hpp>
+
+#include "pioneer/command.hpp"
+#include "pioneer/packet.hpp"
 #include "program/exit_code.hpp"
 #include "support/run_command.hpp"
 
@@ -134,4 +138,38 @@ TEST_CASE("tino-sim serves several robots, one port each, as MobileSim does with
   CHECK(WEXITSTATUS(::pclose(sim)) == 0);
   CHECK(rest.find("tino-sim-1 package Package1 in Room10") != std::string::npos);
   CHECK(rest.find("second stopped after") != std::string::npos);
+}
+
+TEST_CASE("a client's SIM_EXIT ends tino-sim with success, pictures and last lines written, as MobileSim ends") {
+  // --duration bounds the run if SIM_EXIT were ignored: 60 simulated s at x20.
+  FILE* sim = ::popen((kSim + " --port 0 --speed 20 --duration 60 2>&1").c_str(), "r");
+  REQUIRE(sim);
+  char line[256];
+  int port = 0;
+  while (port == 0 && std::fgets(line, sizeof line, sim)) {
+    const std::string l = line;
+    if (const auto at = l.find("listening on tcp:127.0.0.1:"); at != std::string::npos) port = std::stoi(l.substr(at + 27));
+  }
+  REQUIRE(port > 0);
+  {
+    namespace asio = boost::asio;
+    asio::io_context io;
+    asio::ip::tcp::socket socket(io);
+    socket.connect({asio::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)});
+    std::vector<std::uint8_t> bytes;
+    for (const auto& packet : {tino::pioneer::make_sync(0), tino::pioneer::make_sync(1), tino::pioneer::make_sync(2),
+                               tino::pioneer::make_command(tino::pioneer::Command::open),
+                               tino::pioneer::make_command(tino::pioneer::Command::sim_exit)}) {
+      const auto framed = tino::pioneer::frame(packet);
+      bytes.insert(bytes.end(), framed.begin(), framed.end());
+    }
+    asio::write(socket, asio::buffer(bytes));
+    std::string rest;
+    while (std::fgets(line, sizeof line, sim)) rest += line;
+    CHECK(WEXITSTATUS(::pclose(sim)) == 0);
+    CHECK(rest.find("SIM_EXIT") != std::string::npos);
+    const auto at = rest.find("stopped after ");
+    REQUIRE(at != std::string::npos);
+    CHECK(std::stod(rest.substr(at + 14)) < 30);  // well before --duration ended it
+  }
 }
