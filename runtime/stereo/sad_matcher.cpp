@@ -44,15 +44,18 @@ SadBlockMatcher::SadBlockMatcher(const LevelParams& level, const MultiresParams&
 
 // StereoBM's PREFILTER_XSOBEL: the horizontal Sobel response clipped to
 // [-31, 31] and shifted to [0, 62]; rows mirrored at the border, the first and
-// last columns flat.
-void SadBlockMatcher::prefilter(const cv::Mat& image, cv::Mat& out) const {
+// last columns flat. `mirrored` writes each row right to left (for the right
+// image, so that right(x - d), d = 0, 1, ..., are contiguous bytes) in the
+// same pass: a separate flip cost a pass over a buffer the cache had lost.
+void SadBlockMatcher::prefilter(const cv::Mat& image, cv::Mat& out, bool mirrored) {
   out.create(image.size(), CV_8U);
   const int w = image.cols, h = image.rows;
+  filter_row_.resize(static_cast<std::size_t>(w));
   for (int y = 0; y < h; ++y) {
     const uchar* above = image.ptr(y > 0 ? y - 1 : std::min(1, h - 1));
     const uchar* row = image.ptr(y);
     const uchar* below = image.ptr(y < h - 1 ? y + 1 : std::max(0, h - 2));
-    uchar* o = out.ptr(y);
+    uchar* o = mirrored ? filter_row_.data() : out.ptr(y);
     o[0] = o[w - 1] = kPrefilterCap;
     int x = 1;
     const cv::v_int16x8 cap = cv::v_setall_s16(kPrefilterCap), neg_cap = cv::v_setall_s16(-kPrefilterCap);
@@ -68,6 +71,12 @@ void SadBlockMatcher::prefilter(const cv::Mat& image, cv::Mat& out) const {
       const int v = (above[x + 1] - above[x - 1]) + 2 * (row[x + 1] - row[x - 1]) + (below[x + 1] - below[x - 1]);
       o[x] = static_cast<uchar>(std::clamp(v, -kPrefilterCap, kPrefilterCap) + kPrefilterCap);
     }
+    if (mirrored) {
+      uchar* m = out.ptr(y);
+      int i = 0;
+      for (; i + 16 <= w; i += 16) cv::v_store(m + w - 16 - i, cv::v_reverse(cv::v_load(o + i)));
+      for (; i < w; ++i) m[w - 1 - i] = o[i];
+    }
   }
 }
 
@@ -75,15 +84,24 @@ void SadBlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat
   if (left.empty() || left.size() != right.size() || left.type() != CV_8UC1 || right.type() != CV_8UC1)
     throw std::invalid_argument("SAD matcher: two 8-bit grey images of the same size are needed");
   const int w = left.cols, h = left.rows, nd = num_disparities_, half = block_size_ / 2;
-  raw_.create(left.size(), CV_16S);
-  raw_.setTo(kFiltered);
-  if (w >= nd + block_size_ && h >= block_size_) {
-    prefilter(left, left_filtered_);
-    prefilter(right, right_filtered_);
-    column_sums_.assign(static_cast<std::size_t>(w) * nd, 0);
+  out.create(left.size(), CV_32F);
+  // Without the speckle filter, which needs the whole 1/16-px map, each row
+  // goes to pixels as soon as it is matched, from a row buffer the cache
+  // still holds: no second pass over a map it has lost.
+  const bool speckles = speckle_window_ > 0 && speckle_range_ > 0;
+  if (speckles) {
+    raw_.create(left.size(), CV_16S);
+    raw_.setTo(kFiltered);
+  }
+  row_.resize(static_cast<std::size_t>(w));
+  const bool matchable = w >= nd + block_size_ && h >= block_size_;
+  for (int y = 0; y < h; ++y)
+    if (!matchable || y < half || y >= h - half) out.row(y).setTo(kInvalid);
+  if (matchable) {
+    prefilter(left, left_filtered_, false);
+    prefilter(right, right_flipped_, true);
+    column_sums_.resize(static_cast<std::size_t>(w) * nd);
     texture_columns_.assign(w, 0);
-    // Mirrored once per call so that right(x - d), d = 0, 1, ..., are contiguous bytes.
-    cv::flip(right_filtered_, right_flipped_, 1);
 
     // Per column, the sum over the block's rows of |prefiltered - cap| (StereoBM's texture measure).
     auto update_texture = [&](const uchar* row, int width, bool add) {
@@ -102,7 +120,8 @@ void SadBlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat
       }
     };
     // Adds the absolute differences of image row `in` to the column sums and
-    // removes those of row `out` (-1: none), in one pass over the sums.
+    // removes those of row `out` (-1: none), in one pass over the sums; the
+    // first row stores them (no pass to clear the sums first).
     auto slide = [&](int in, int out_row) {
       const uchar* l = left_filtered_.ptr(in);
       const uchar* rr = right_flipped_.ptr(in);
@@ -129,6 +148,13 @@ void SadBlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat
             cv::v_store(sums + d, cv::v_sub_wrap(cv::v_add_wrap(cv::v_load(sums + d), a0), b0));
             cv::v_store(sums + d + 8, cv::v_sub_wrap(cv::v_add_wrap(cv::v_load(sums + d + 8), a1), b1));
           }
+        } else if (in == 0) {
+          for (int d = 0; d < nd; d += 16) {
+            cv::v_uint16x8 a0, a1;
+            cv::v_expand(cv::v_absdiff(lv, cv::v_load(rv + d)), a0, a1);
+            cv::v_store(sums + d, a0);
+            cv::v_store(sums + d + 8, a1);
+          }
         } else {
           for (int d = 0; d < nd; d += 16) {
             cv::v_uint16x8 a0, a1;
@@ -142,13 +168,17 @@ void SadBlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat
     for (int r = 0; r < block_size_; ++r) slide(r, -1);
     for (int y = half; y < h - half; ++y) {
       if (y > half) slide(y + half, y - half - 1);
-      match_row(w, raw_.ptr<int16_t>(y));
+      int16_t* disparity_row = speckles ? raw_.ptr<int16_t>(y) : row_.data();
+      if (!speckles) std::fill(row_.begin(), row_.end(), kFiltered);
+      match_row(w, disparity_row);
+      if (!speckles) fixed_point_row_to_pixels(disparity_row, w, out.ptr<float>(y));
     }
-    if (speckle_window_ > 0 && speckle_range_ > 0)
-      // As StereoBM: the range is compared with the 16x fixed-point values as given.
-      cv::filterSpeckles(raw_, kFiltered, speckle_window_, speckle_range_, speckle_buffer_);
   }
-  fixed_point_to_pixels(raw_, out);
+  if (speckles) {
+    // As StereoBM: the range is compared with the 16x fixed-point values as given.
+    if (matchable) cv::filterSpeckles(raw_, kFiltered, speckle_window_, speckle_range_, speckle_buffer_);
+    fixed_point_to_pixels(raw_, out);
+  }
 }
 
 namespace {

@@ -30,13 +30,16 @@ class SadBlockMatcher {
   void compute(const cv::Mat& left, const cv::Mat& right, cv::Mat& out);
 
  private:
-  void prefilter(const cv::Mat& image, cv::Mat& out) const;
+  void prefilter(const cv::Mat& image, cv::Mat& out, bool mirrored);
   void match_row(int width, int16_t* disparity_row);
 
   int num_disparities_, block_size_, texture_threshold_, uniqueness_ratio_;
   int speckle_window_, speckle_range_, left_right_max_diff_;
   bool reject_range_end_;
-  cv::Mat left_filtered_, right_filtered_, right_flipped_, raw_;
+  cv::Mat left_filtered_, right_flipped_;  ///< prefiltered; the right image mirrored
+  cv::Mat raw_;                            ///< 1/16-px map, only for the speckle filter
+  std::vector<uint8_t> filter_row_;        ///< one prefiltered row before mirroring
+  std::vector<int16_t> row_;               ///< one matched row in 1/16 px
   std::vector<uint16_t> column_sums_;     ///< [x][d] over the block's rows
   std::vector<uint16_t> texture_columns_;  ///< per x, over the block's rows (at most 31 x 31)
   std::vector<uint16_t> right_best_cost_; ///< left-right check, per right column
