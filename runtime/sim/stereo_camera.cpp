@@ -8,6 +8,8 @@
 #include <fmt/format.h>
 #include <opencv2/imgproc.hpp>
 
+#include "stereo/value_noise.hpp"
+
 namespace tino::sim {
 namespace {
 
@@ -20,32 +22,15 @@ constexpr double kWallTexelM = 0.01;   // 512 x 256 texels: 5.12 m x 2.56 m befo
 constexpr double kFloorTexelM = 0.02;  // 512 x 512: 10.24 m square
 constexpr int kMipLevels = 5;
 
-double hash01(unsigned seed, long i, long j) {
-  std::uint64_t h = seed * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(i) * 0xBF58476D1CE4E5B9ull ^
-                    static_cast<std::uint64_t>(j) * 0x94D049BB133111EBull;
-  h ^= h >> 31;
-  h *= 0xD6E8FEB86659FD93ull;
-  h ^= h >> 32;
-  return static_cast<double>(h & 0xFFFFFF) / static_cast<double>(0xFFFFFF);
-}
-
-// Value noise of `cell` texels, periodic over a tile of cols x rows texels.
-double periodic_noise(unsigned seed, int x, int y, int cell, int cols, int rows) {
-  const int nx = cols / cell, ny = rows / cell;
-  const double u = static_cast<double>(x) / cell, v = static_cast<double>(y) / cell;
-  const long i = static_cast<long>(std::floor(u)), j = static_cast<long>(std::floor(v));
-  const double a = u - i, b = v - j;
-  const double sa = a * a * (3 - 2 * a), sb = b * b * (3 - 2 * b);
-  auto at = [&](long ii, long jj) { return hash01(seed, ((ii % nx) + nx) % nx, ((jj % ny) + ny) % ny); };
-  return (at(i, j) * (1 - sa) + at(i + 1, j) * sa) * (1 - sb) + (at(i, j + 1) * (1 - sa) + at(i + 1, j + 1) * sa) * sb;
-}
-
 std::vector<cv::Mat> make_tile(unsigned seed, int cols, int rows, double base, double contrast) {
   cv::Mat tile(rows, cols, CV_32F);
   for (int y = 0; y < rows; ++y)
     for (int x = 0; x < cols; ++x) {
-      const double n = 0.5 * periodic_noise(seed, x, y, 4, cols, rows) + 0.35 * periodic_noise(seed + 1, x, y, 2, cols, rows) +
-                       0.15 * periodic_noise(seed + 2, x, y, 1, cols, rows);
+      // Octaves of 4, 2 and 1 texels, each periodic over the tile.
+      auto octave = [&](unsigned s, int cell) {
+        return stereo::value_noise(s, static_cast<double>(x) / cell, static_cast<double>(y) / cell, cols / cell, rows / cell);
+      };
+      const double n = 0.5 * octave(seed, 4) + 0.35 * octave(seed + 1, 2) + 0.15 * octave(seed + 2, 1);
       tile.at<float>(y, x) = static_cast<float>(base + contrast * n);
     }
   std::vector<cv::Mat> mips{tile};
@@ -58,7 +43,7 @@ std::vector<cv::Mat> make_tile(unsigned seed, int cols, int rows, double base, d
 }
 
 const std::vector<cv::Mat>& wall_tile() {
-  static const std::vector<cv::Mat> tile = make_tile(11, 512, 256, 40, 180);
+  static const std::vector<cv::Mat> tile = make_tile(11, 512, 256, stereo::kWallGreyBase, stereo::kWallGreyContrast);
   return tile;
 }
 const std::vector<cv::Mat>& floor_tile() {
@@ -88,7 +73,7 @@ int mip_level(double footprint_m, double texel_m) {
 }
 
 double unit_hash(double x, double y, unsigned salt) {
-  return hash01(salt, std::lround(x), std::lround(y));
+  return stereo::lattice_value(salt, std::lround(x), std::lround(y));
 }
 
 // An axis-aligned rectangle in metres: the place the camera stands in.

@@ -17,6 +17,7 @@ add_library(tino_stereo
   stream_frame_source.cpp
   range_sensor.cpp
   synthetic_scene.cpp
+  value_noise.cpp
   sense_door.cpp
   sense_light.cpp
   sense_corridor.cpp

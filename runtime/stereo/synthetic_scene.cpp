@@ -5,27 +5,10 @@
 #include <cstdint>
 #include <opencv2/imgproc.hpp>
 
+#include "stereo/value_noise.hpp"
+
 namespace tino::stereo {
 namespace {
-
-double hash01(unsigned seed, std::int64_t i, std::int64_t j) {
-  std::uint64_t h = seed * 0x9E3779B97F4A7C15ull ^ static_cast<std::uint64_t>(i) * 0xBF58476D1CE4E5B9ull ^
-                    static_cast<std::uint64_t>(j) * 0x94D049BB133111EBull;
-  h ^= h >> 31;
-  h *= 0xD6E8FEB86659FD93ull;
-  h ^= h >> 32;
-  return static_cast<double>(h & 0xFFFFFF) / static_cast<double>(0xFFFFFF);
-}
-
-double value_noise(unsigned seed, double u, double v) {
-  const double fu = std::floor(u), fv = std::floor(v);
-  const auto i = static_cast<std::int64_t>(fu), j = static_cast<std::int64_t>(fv);
-  const double a = u - fu, b = v - fv;
-  const double sa = a * a * (3 - 2 * a), sb = b * b * (3 - 2 * b);
-  const double v00 = hash01(seed, i, j), v10 = hash01(seed, i + 1, j);
-  const double v01 = hash01(seed, i, j + 1), v11 = hash01(seed, i + 1, j + 1);
-  return (v00 * (1 - sa) + v10 * sa) * (1 - sb) + (v01 * (1 - sa) + v11 * sa) * sb;
-}
 
 struct Hit {
   double t = 0.0;  // distance along the horizontal unit ray
@@ -64,7 +47,7 @@ double shade(const SyntheticScene& scene, const SyntheticCamera& cam, Pose2D pos
       const double cell = scene.texture_cell_m;
       const double n = 0.65 * value_noise(hit->wall->seed, hit->s / cell, z / cell) +
                        0.35 * value_noise(hit->wall->seed + 101, hit->s / (0.37 * cell), z / (0.37 * cell));
-      return hit->wall->albedo * (40.0 + 180.0 * n);
+      return hit->wall->albedo * (kWallGreyBase + kWallGreyContrast * n);
     }
   }
   if (yn > 0.0) {  // the floor
