@@ -1,6 +1,7 @@
 #include "sim/stereo_camera.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -21,6 +22,18 @@ namespace {
 constexpr double kWallTexelM = 0.01;   // 512 x 256 texels: 5.12 m x 2.56 m before it repeats
 constexpr double kFloorTexelM = 0.02;  // 512 x 512: 10.24 m square
 constexpr int kMipLevels = 5;
+
+// The straight features of a real building, which the plumb-line calibration
+// needs (the texture is noise: it has none). Every edge is drawn with the
+// share of the pixel it covers, so that it lies where the geometry puts it to
+// a fraction of a pixel and stays straight on the pinhole canvas.
+constexpr double kSkirtingM = 0.10;       // a dark skirting board along the foot of every wall
+constexpr double kCorniceM = 0.06;        // and a dark band where the wall meets the ceiling
+constexpr double kFrameM = 0.07;          // a door frame's width on the wall beside each jamb
+constexpr float kSkirtingGrey = 25, kCorniceGrey = 70, kFrameGrey = 45;
+constexpr double kTileM = 0.5, kGroutHalfM = 0.008;   // floor tiles and their grout lines
+constexpr double kPanelM = 0.6, kPanelGapHalfM = 0.01;  // ceiling panels
+constexpr float kGroutShade = 0.2f, kPanelGapShade = 0.45f;  // times the plane's grey
 
 std::vector<cv::Mat> make_tile(unsigned seed, int cols, int rows, double base, double contrast) {
   cv::Mat tile(rows, cols, CV_32F);
@@ -66,6 +79,17 @@ inline float sample(const cv::Mat& tile, double u, double v) {
   return (r0[x0] * (1 - a) + r0[x1] * a) * (1 - b) + (r1[x0] * (1 - a) + r1[x1] * a) * b;
 }
 
+// The share of a pixel covered by a grout line every `pitch` m, `half_width`
+// either side: the pixel's footprint on the plane along the axis is `footprint`
+// m (box filter).
+inline float line_coverage(double x, double pitch, double half_width, double footprint) {
+  const double q = x / pitch;
+  const double distance = std::abs(q - std::nearbyint(q)) * pitch;
+  return static_cast<float>(std::clamp(0.5 + (half_width - distance) / std::max(footprint, 1e-6), 0.0, 1.0));
+}
+
+inline float lerp(float a, float b, float t) { return a + (b - a) * t; }
+
 // The mip level at which one texel of `texel_m` covers about `footprint_m`.
 int mip_level(double footprint_m, double texel_m) {
   if (footprint_m <= texel_m) return 0;
@@ -89,7 +113,25 @@ struct StereoCamera::Surface {
   double height;
   double albedo;
   double u0;              // texture offset along the surface, metres
+  bool building = false;  // a wall of the map: skirting, cornice, door frames
+  // Stretches along the surface (metres from a) painted as a door frame.
+  std::array<std::pair<double, double>, 2> frames{};
+  int frame_count = 0;
 };
+
+// The stretches of a wall beside the jambs of the map's doors that end on it:
+// where a door frame is painted.
+void StereoCamera::add_door_frames(Surface& surface, const map::Map& map) {
+  const double ex = surface.bx - surface.ax, ey = surface.by - surface.ay, length = std::hypot(ex, ey);
+  if (length < 1e-6) return;
+  for (const auto& door : map.doors)
+    for (const map::Point& jamb : {door.gap.a, door.gap.b}) {
+      const double jx = jamb.x / 1000 - surface.ax, jy = jamb.y / 1000 - surface.ay;
+      const double along = (jx * ex + jy * ey) / length, off = std::abs(jx * ey - jy * ex) / length;
+      if (off > 0.03 || along < -0.03 || along > length + 0.03 || surface.frame_count == 2) continue;
+      surface.frames[static_cast<std::size_t>(surface.frame_count++)] = {along - kFrameM, along + kFrameM};
+    }
+}
 
 void StereoHeadGeometry::validate() const {
   if (width < 32 || height < 16 || width > 1280 || height > 960)
@@ -210,6 +252,10 @@ void StereoCamera::render_canvas(const std::vector<Surface>& surfaces, const Wor
     col.wall_top = canvas_size_.height, col.wall_bottom = -1;
     col.beyond_light = static_cast<float>(here_light);
     if (!hit) continue;
+    col.frame = false;
+    for (int k = 0; k < hit->frame_count; ++k)
+      col.frame = col.frame || (hit_s >= hit->frames[static_cast<std::size_t>(k)].first &&
+                                hit_s <= hit->frames[static_cast<std::size_t>(k)].second);
     const double ray_len = std::hypot(col.dx, col.dy);
     col.level = mip_level(best_t * ray_len / f, kWallTexelM);
     const double texel = kWallTexelM * (1 << col.level);
@@ -220,9 +266,16 @@ void StereoCamera::render_canvas(const std::vector<Surface>& surfaces, const Wor
     const double light = lighting_at(cam_x + back * col.dx, cam_y + back * col.dy);
     col.beyond_light = static_cast<float>(light);
     col.gain = static_cast<float>(hit->albedo * light);
-    // The rows that see the surface: 0 <= h - yn t <= height.
-    col.wall_top = std::max(0, static_cast<int>(std::ceil(canvas_cy_ + f * (h - hit->height) / best_t)));
-    col.wall_bottom = std::min(canvas_size_.height - 1, static_cast<int>(std::floor(canvas_cy_ + f * h / best_t)));
+    col.light = static_cast<float>(light);
+    // The row where a height z of the surface is seen: h - yn t = z.
+    auto row_of = [&](double z) { return canvas_cy_ + f * (h - z) / best_t; };
+    col.top_edge = row_of(hit->height), col.bottom_edge = row_of(0);
+    const double none = std::numeric_limits<double>::infinity();
+    col.skirting_edge = hit->building ? row_of(kSkirtingM) : none;
+    col.cornice_edge = hit->building ? row_of(hit->height - kCorniceM) : -none;
+    // The rows whose pixel (row +- 0.5) sees some of the surface.
+    col.wall_top = std::max(0, static_cast<int>(std::ceil(col.top_edge - 0.5)));
+    col.wall_bottom = std::min(canvas_size_.height - 1, static_cast<int>(std::floor(col.bottom_edge + 0.5)));
   }
   // Pass 2, row by row: the floor and ceiling are at one distance per row.
   for (int r = 0; r < canvas_size_.height; ++r) {
@@ -235,17 +288,37 @@ void StereoCamera::render_canvas(const std::vector<Surface>& surfaces, const Wor
     const double scale = 1 / (kFloorTexelM * (1 << level));
     const double ox = below ? 0 : 3.7, oy = below ? 0 : 1.3;  // the ceiling: the same tile elsewhere
     const float plane_gain = below ? 1.0f : 0.5f, plane_bias = below ? 0.0f : 110.0f;
+    // Tiles on the floor, panels on the ceiling: a pixel's footprint on the
+    // plane is one row along the ray (lambda / (|yn| f) per unit of depth) and
+    // one column across it (lambda / f).
+    const double pitch = below ? kTileM : kPanelM, line_half = below ? kGroutHalfM : kPanelGapHalfM;
+    const float line_shade = below ? kGroutShade : kPanelGapShade;
+    const double along = horizon ? 0 : lambda / (std::abs(yn) * f), across = lambda / f;
+    auto plane_at = [&](const Column& col) -> float {
+      if (horizon) return 150 * col.beyond_light;  // the horizon of an open space
+      const double px = cam_x + lambda * col.dx, py = cam_y + lambda * col.dy;
+      const float light = here.contains(px, py) ? static_cast<float>(here_light) : col.beyond_light;
+      const float grey = plane_gain * sample(plane, (px + ox) * scale, (py + oy) * scale) + plane_bias;
+      const double foot_x = std::abs(along * col.dx) + std::abs(across * rx);
+      const double foot_y = std::abs(along * col.dy) + std::abs(across * ry);
+      const float line = std::max(line_coverage(px, pitch, line_half, foot_x), line_coverage(py, pitch, line_half, foot_y));
+      return light * lerp(grey, line_shade * grey, line);
+    };
     for (int c = 0; c < canvas_size_.width; ++c) {
       const Column& col = columns_[static_cast<std::size_t>(c)];
-      if (r >= col.wall_top && r <= col.wall_bottom) {
-        out[c] = col.gain * sample(walls[col.level], col.u, col.v0 + (r - canvas_cy_) * col.dv);
-      } else if (horizon) {
-        out[c] = 150 * col.beyond_light;  // the horizon of an open space
-      } else {
-        const double px = cam_x + lambda * col.dx, py = cam_y + lambda * col.dy;
-        const float light = here.contains(px, py) ? static_cast<float>(here_light) : col.beyond_light;
-        out[c] = light * (plane_gain * sample(plane, (px + ox) * scale, (py + oy) * scale) + plane_bias);
+      if (r < col.wall_top || r > col.wall_bottom) {
+        out[c] = plane_at(col);
+        continue;
       }
+      float wall = col.gain * sample(walls[col.level], col.u, col.v0 + (r - canvas_cy_) * col.dv);
+      // Paint over the texture by the share of the pixel (rows r - 0.5 to r + 0.5) each covers.
+      auto below_edge = [&](double edge) { return static_cast<float>(std::clamp(r + 0.5 - edge, 0.0, 1.0)); };
+      auto above_edge = [&](double edge) { return static_cast<float>(std::clamp(edge - (r - 0.5), 0.0, 1.0)); };
+      if (col.frame) wall = lerp(wall, kFrameGrey * col.light, 1.0f);
+      wall = lerp(wall, kSkirtingGrey * col.light, below_edge(col.skirting_edge));
+      wall = lerp(wall, kCorniceGrey * col.light, above_edge(col.cornice_edge));
+      const double covered = std::min(r + 0.5, col.bottom_edge) - std::max(r - 0.5, col.top_edge);
+      out[c] = covered >= 1 ? wall : lerp(plane_at(col), wall, static_cast<float>(std::clamp(covered, 0.0, 1.0)));
     }
   }
 }
@@ -264,7 +337,7 @@ stereo::StereoFrame StereoCamera::render(const World& world, const Pose2& robot,
   const double x = robot.x_mm / 1000, y = robot.y_mm / 1000, th = robot.th_rad;
   const double range_mm = head_.max_range_m * 1000;
   const map::Point centre{robot.x_mm, robot.y_mm};
-  auto add = [&](const map::Segment& s, double height, double albedo_base, unsigned salt) {
+  auto add = [&](const map::Segment& s, double height, double albedo_base, unsigned salt, bool building = false) {
     if (distance_to_segment(centre, s) > range_mm) return;
     // Placement from the segment's own end points: the same wall looks the
     // same from frame to frame whatever order the world lists it in.
@@ -272,10 +345,12 @@ stereo::StereoFrame StereoCamera::render(const World& world, const Pose2& robot,
     const map::Point lo = a_first ? s.a : s.b, hi = a_first ? s.b : s.a;
     const double u0 = 5.12 * unit_hash(lo.x + 7 * hi.x, lo.y + 3 * hi.y, salt);
     const double albedo = albedo_base + 0.15 * unit_hash(lo.x, lo.y, salt + 1);
-    surfaces.push_back({lo.x / 1000, lo.y / 1000, hi.x / 1000, hi.y / 1000, height, albedo, u0});
+    Surface surface{lo.x / 1000, lo.y / 1000, hi.x / 1000, hi.y / 1000, height, albedo, u0, building};
+    if (building) add_door_frames(surface, world.map());
+    surfaces.push_back(surface);
   };
   const map::Map& map = world.map();
-  for (const auto& line : map.lines) add(line, head_.wall_height_m, 0.85, 1);
+  for (const auto& line : map.lines) add(line, head_.wall_height_m, 0.85, 1, true);
   const double half = std::max(map.resolution_mm / 2, 10.0);
   for (const auto& p : map.points) {
     add({{p.x - half, p.y}, {p.x + half, p.y}}, head_.wall_height_m, 0.85, 1);

@@ -69,12 +69,17 @@ class StereoCamera {
   // One canvas column's ray and what it meets.
   struct Column {
     double dx = 0, dy = 0;     // the ray's horizontal direction per unit of depth
-    int wall_top = 0, wall_bottom = -1;  // canvas rows that see the surface
+    int wall_top = 0, wall_bottom = -1;  // canvas rows that see some of the surface
+    double top_edge = 0, bottom_edge = 0;  // the surface's top and foot, in fractional canvas rows
+    // The top of the skirting and the foot of the cornice (fractional rows;
+    // +-infinity where the surface has none), and whether a door frame is hit.
+    double skirting_edge = 0, cornice_edge = 0;
+    bool frame = false;
     int level = 0;             // its texture's mip level
     double u = 0, v0 = 0, dv = 0;
-    float gain = 1, beyond_light = 1;
+    float gain = 1, light = 1, beyond_light = 1;
   };
-  void prepare_eye(Eye& eye) const;
+  static void add_door_frames(Surface& surface, const map::Map& map);
   void render_canvas(const std::vector<Surface>& surfaces, const World& world, double cam_x, double cam_y,
                      double heading);
   void finish(const Eye& eye, cv::Mat& out);
