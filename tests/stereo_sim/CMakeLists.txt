@@ -2,7 +2,7 @@
 # frame stream and the FrameSource that reads it (runtime/stereo), and the
 # stereo sensing behaviors run against the simulator's truth.
 tino_add_test(tino_stereo_sim_tests
-  SOURCES test_main.cpp test_render.cpp test_frame_stream.cpp
+  SOURCES test_main.cpp test_render.cpp test_frame_stream.cpp test_calibration_render.cpp
   LIBS tino_sim_camera tino_stereo fmt::fmt
   LABELS stereo sim)
 if(TINO_SANITIZE)

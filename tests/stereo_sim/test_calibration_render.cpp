@@ -1,0 +1,85 @@
+// Calibration in the loop (issue 11, section 2): the rendered office has the
+// straight features of a building (skirting boards, cornices, door frames,
+// floor tiles, ceiling panels), and through the simulator's own lens they are
+// straight again by the plumb-line measure of equation (7.3), bent without it.
+// The plumb line's recovery of k1 and the centre from these views is printed,
+// not asserted: it does not yet reach issue 11's 5% and 3 px (docs/stereo.md).
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "sim_camera_support.hpp"
+#include "stereo/plumb_line.hpp"
+
+using namespace tino;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+
+// Views along the office's corridors (lit: the rooms are dark by default), at
+// its doors and corners, so that lines cross every part of the image.
+const std::vector<sim::Pose2> kViews = {
+    {7000, 8000, 10 * kDeg},  {15000, 7600, 160 * kDeg},  {6400, 7200, -70 * kDeg}, {12000, 8500, -60 * kDeg},
+    {9000, 7400, 30 * kDeg},  {14000, 8600, -150 * kDeg}, {6000, 2000, 60 * kDeg},  {11000, 1400, 170 * kDeg},
+    {8000, 600, 20 * kDeg},   {5600, 5000, -100 * kDeg},
+};
+
+// Settings for 320x240 views of textured walls: the Canny thresholds keep the
+// features' edges and drop most of the texture's; a line needs 100 edge pixels.
+stereo::PlumbLineParams office_params() {
+  stereo::PlumbLineParams params;
+  params.canny_low = 100;
+  params.canny_high = 250;
+  params.min_line_votes = 100;
+  params.max_lines_per_image = 15;
+  params.point_stride = 1;
+  return params;
+}
+}  // namespace
+
+TEST_CASE("rendered office views: the building's lines are straight through the simulator's lens, bent without it") {
+  sim::StereoHeadGeometry head;
+  head.height = 240;
+  head.left_lens = {0.12, 166.0, 114.0, 320, 240};
+  head.right_lens = {0.09, 154.0, 124.0, 320, 240};
+  sim::StereoCamera camera(head);
+  std::vector<cv::Mat> lefts, rights;
+  for (const auto& pose : kViews) {
+    sim::Simulation simulation = test::office_at(pose);
+    auto frame = camera.render(simulation.world(), simulation.truth().pose, 0);
+    lefts.push_back(frame.left);
+    rights.push_back(frame.right);
+  }
+  const stereo::PlumbLineParams params = office_params();
+  for (int eye = 0; eye < 2; ++eye) {
+    const auto& views = eye == 0 ? lefts : rights;
+    const auto& truth = eye == 0 ? head.left_lens : head.right_lens;
+    std::vector<stereo::EdgeSet> edges;
+    for (const auto& view : views) edges.push_back(stereo::extract_edges(view, params));
+    int lines_ideal = 0, lines_true = 0;
+    const double bent = stereo::distortion_measure(edges, stereo::LensParams::ideal(320, 240), params, &lines_ideal);
+    const double straight = stereo::distortion_measure(edges, truth, params, &lines_true);
+    MESSAGE(fmt::format("{} eye: plumb-line measure {:.3f} px^2 with no correction ({} lines), {:.3f} through the true "
+                        "lens ({} lines)",
+                        eye == 0 ? "left" : "right", bent, lines_ideal, straight, lines_true));
+    CHECK(lines_true >= 5 * static_cast<int>(views.size()));
+    CHECK(straight < 0.9 * bent);
+#ifndef TINO_SANITIZED  // the search takes 3-14 s per eye in Release: too long at -O0 under ASan
+
+    const auto t0 = std::chrono::steady_clock::now();
+    const auto result = stereo::calibrate_plumb_line(views, params);
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    MESSAGE(fmt::format("  plumb line: k1 {:.4f} (true {:.3f}, {:+.1f}%), centre ({:.1f}, {:.1f}) (true ({:.1f}, {:.1f}), "
+                        "{:.1f} px off); {} lines, measure {:.3f} -> {:.3f}, {:.1f} s",
+                        result.lens.k1, truth.k1, 100 * (result.lens.k1 / truth.k1 - 1), result.lens.ox, result.lens.oy,
+                        truth.ox, truth.oy, std::hypot(result.lens.ox - truth.ox, result.lens.oy - truth.oy),
+                        result.lines, result.distortion_raw, result.distortion_final, seconds));
+    // What holds today: the distortion is found barrel and of the right size.
+    CHECK(result.lens.k1 > 0.5 * truth.k1);
+    CHECK(result.lens.k1 < 1.5 * truth.k1);
+#endif
+  }
+}
