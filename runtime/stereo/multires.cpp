@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "stereo/fixed_point.hpp"
+#include "stereo/types.hpp"
 
 namespace tino::stereo {
 
@@ -195,9 +196,22 @@ void MultiresStereo::compute_into(const cv::Mat& left_in, const cv::Mat& right_i
     }
     matchers_[level].compute(left_levels_[level], right_levels_[level], result.level_maps[level]);
   }
-  fuse_levels(result.level_maps,
-              {params_.levels[0].num_disparities, params_.levels[1].num_disparities, params_.levels[2].num_disparities},
-              params_.fusion, result.fused);
+  // Rows nearer the edge than every level's half block have no value at any
+  // level, so no fused value either: on the 24-row band a third of the rows.
+  int border = left.rows;
+  for (const auto& level : params_.levels) border = std::min(border, level.block_size / 2);
+  const cv::Range inner(std::min(border, left.rows), std::max(border, left.rows - border));
+  result.fused.create(left.size(), CV_32F);
+  result.fused.rowRange(0, inner.start).setTo(kInvalid);
+  result.fused.rowRange(inner.end, left.rows).setTo(kInvalid);
+  if (!inner.empty()) {
+    const std::array<cv::Mat, 3> inner_maps{result.level_maps[0].rowRange(inner), result.level_maps[1].rowRange(inner),
+                                            result.level_maps[2].rowRange(inner)};
+    cv::Mat fused_inner = result.fused.rowRange(inner);
+    fuse_levels(inner_maps,
+                {params_.levels[0].num_disparities, params_.levels[1].num_disparities, params_.levels[2].num_disparities},
+                params_.fusion, fused_inner);
+  }
   result.fused_line = sample_line(result.fused, params_.line_rows);
 }
 
