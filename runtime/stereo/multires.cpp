@@ -202,8 +202,8 @@ void MultiresStereo::compute_into(const cv::Mat& left_in, const cv::Mat& right_i
   for (const auto& level : params_.levels) border = std::min(border, level.block_size / 2);
   const cv::Range inner(std::min(border, left.rows), std::max(border, left.rows - border));
   result.fused.create(left.size(), CV_32F);
-  result.fused.rowRange(0, inner.start).setTo(kInvalid);
-  result.fused.rowRange(inner.end, left.rows).setTo(kInvalid);
+  for (int r = 0; r < left.rows; ++r)
+    if (r < inner.start || r >= inner.end) std::fill_n(result.fused.ptr<float>(r), left.cols, kInvalid);
   if (!inner.empty()) {
     const std::array<cv::Mat, 3> inner_maps{result.level_maps[0].rowRange(inner), result.level_maps[1].rowRange(inner),
                                             result.level_maps[2].rowRange(inner)};

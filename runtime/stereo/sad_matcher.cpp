@@ -95,8 +95,8 @@ void SadBlockMatcher::compute(const cv::Mat& left, const cv::Mat& right, cv::Mat
   }
   row_.resize(static_cast<std::size_t>(w));
   const bool matchable = w >= nd + block_size_ && h >= block_size_;
-  for (int y = 0; y < h; ++y)
-    if (!matchable || y < half || y >= h - half) out.row(y).setTo(kInvalid);
+  for (int y = 0; y < h; ++y)  // std::fill: cv::Mat::setTo's dispatch costs more than a row of 320
+    if (!matchable || y < half || y >= h - half) std::fill_n(out.ptr<float>(y), w, kInvalid);
   if (matchable) {
     prefilter(left, left_filtered_, false);
     prefilter(right, right_flipped_, true);
