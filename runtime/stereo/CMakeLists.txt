@@ -10,6 +10,7 @@ add_library(tino_stereo
   hough.cpp
   plumb_line.cpp
   external_calibration.cpp
+  head_pose.cpp
   triangulation.cpp
   calibration_file.cpp
   frame_source.cpp

@@ -4,14 +4,19 @@
 // straight again by the plumb-line measure of equation (7.3), bent without it.
 // The plumb line's recovery of k1 and the centre from these views is printed,
 // not asserted: it does not yet reach issue 11's 5% and 3 px (docs/stereo.md).
+// The head's height and tilt come back from the floor in one rendered pair.
 #include <doctest/doctest.h>
 
 #include <chrono>
+#include <limits>
+#include <stdexcept>
 #include <numbers>
 
 #include <fmt/format.h>
 
 #include "sim_camera_support.hpp"
+#include "stereo/head_pose.hpp"
+#include "stereo/multires.hpp"
 #include "stereo/plumb_line.hpp"
 
 using namespace tino;
@@ -82,4 +87,44 @@ TEST_CASE("rendered office views: the building's lines are straight through the 
     CHECK(result.lens.k1 < 1.5 * truth.k1);
 #endif
   }
+}
+
+TEST_CASE("the head's height and tilt come back from the floor of a rendered pair") {
+  struct Case {
+    double height_m, tilt_deg;
+    sim::Pose2 pose;
+  };
+  for (const Case& k : {Case{0.60, 0.0, {7000, 8000, 0}}, Case{0.55, 4.0, {7000, 8000, 5 * kDeg}},
+                        Case{0.80, 8.0, {6000, 2000, 90 * kDeg}}}) {
+    sim::StereoHeadGeometry head;
+    head.height = 240;
+    head.height_m = k.height_m;
+    head.tilt_rad = k.tilt_deg * kDeg;
+    sim::StereoCamera camera(head);
+    sim::Simulation simulation = test::office_at(k.pose);
+    const auto frame = camera.render(simulation.world(), simulation.truth().pose, 0);
+    // Ideal lenses: the images are already rectified, principal point in the middle.
+    stereo::MultiresStereo stereo;
+    const cv::Mat fused = stereo.compute(frame.left, frame.right).fused;
+    const auto calibration = sim::true_calibration(head);
+    const auto pose = stereo::estimate_head_pose_from_floor(fused, calibration.geometry, (head.height - 1) / 2.0);
+    REQUIRE(pose);
+    MESSAGE(fmt::format("head {:.2f} m, tilt {:.1f} deg: found {:.3f} m ({:+.1f}%), tilt {:.2f} deg, from {} floor pixels",
+                        k.height_m, k.tilt_deg, pose->height_m, 100 * (pose->height_m / k.height_m - 1),
+                        pose->tilt_rad / kDeg, pose->floor_pixels));
+    CHECK(std::abs(pose->height_m - k.height_m) <= 0.03 * k.height_m);
+    CHECK(std::abs(pose->tilt_rad / kDeg - k.tilt_deg) <= 0.5);
+  }
+}
+
+TEST_CASE("head pose from the floor: no floor, no answer; a wrong map is refused") {
+  stereo::StereoGeometry geometry;
+  geometry.focal_px = 240;
+  geometry.baseline_m = 0.09;
+  const cv::Mat none(240, 320, CV_32F, cv::Scalar(std::numeric_limits<float>::quiet_NaN()));
+  CHECK_FALSE(stereo::estimate_head_pose_from_floor(none, geometry, 119.5));
+  const cv::Mat wall(240, 320, CV_32F, cv::Scalar(5.0f));  // one distance everywhere: no slope
+  CHECK_FALSE(stereo::estimate_head_pose_from_floor(wall, geometry, 119.5));
+  CHECK_THROWS_AS(stereo::estimate_head_pose_from_floor(cv::Mat(240, 320, CV_8U, cv::Scalar(0)), geometry, 119.5),
+                  std::invalid_argument);
 }
