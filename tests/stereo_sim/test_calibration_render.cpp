@@ -117,7 +117,7 @@ TEST_CASE("the head's height and tilt come back from the floor of a rendered pai
   }
 }
 
-TEST_CASE("head pose from the floor: no floor, no answer; a wrong map is refused") {
+TEST_CASE("head pose from the floor: no floor gives no answer, a wrong map is refused") {
   stereo::StereoGeometry geometry;
   geometry.focal_px = 240;
   geometry.baseline_m = 0.09;
