@@ -314,7 +314,7 @@ void StereoCamera::render_canvas(const std::vector<Surface>& surfaces, const Wor
       // Paint over the texture by the share of the pixel (rows r - 0.5 to r + 0.5) each covers.
       auto below_edge = [&](double edge) { return static_cast<float>(std::clamp(r + 0.5 - edge, 0.0, 1.0)); };
       auto above_edge = [&](double edge) { return static_cast<float>(std::clamp(edge - (r - 0.5), 0.0, 1.0)); };
-      if (col.frame) wall = lerp(wall, kFrameGrey * col.light, 1.0f);
+      if (col.frame) wall = kFrameGrey * col.light;  // a frame's edges run down whole columns
       wall = lerp(wall, kSkirtingGrey * col.light, below_edge(col.skirting_edge));
       wall = lerp(wall, kCorniceGrey * col.light, above_edge(col.cornice_edge));
       const double covered = std::min(r + 0.5, col.bottom_edge) - std::max(r - 0.5, col.top_edge);
