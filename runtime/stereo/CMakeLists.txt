@@ -10,6 +10,7 @@ add_library(tino_stereo
   hough.cpp
   plumb_line.cpp
   external_calibration.cpp
+  head_pose.cpp
   triangulation.cpp
   calibration_file.cpp
   frame_source.cpp
@@ -17,6 +18,7 @@ add_library(tino_stereo
   stream_frame_source.cpp
   range_sensor.cpp
   synthetic_scene.cpp
+  value_noise.cpp
   sense_door.cpp
   sense_light.cpp
   sense_corridor.cpp
