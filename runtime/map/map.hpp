@@ -20,17 +20,19 @@
 #include <string_view>
 #include <vector>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::map {
 
-struct Point {
-  double x = 0, y = 0;
-  friend bool operator==(const Point&, const Point&) = default;
-};
+using Point = geometry::Point;
 struct Segment {
   Point a, b;
   double length() const;
   Point midpoint() const { return {(a.x + b.x) / 2, (a.y + b.y) / 2}; }
 };
+// A cairn's pose as the map file writes it, in degrees; the runtime's pose
+// is geometry::Pose (a map reader keeps the file's words, the runtime
+// converts them once, where it places the robot).
 struct Pose {
   double x_mm = 0, y_mm = 0, th_deg = 0;
 };
