@@ -14,6 +14,7 @@
 #include <chrono>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
 #include "error_plot.hpp"
 #include "patrol.hpp"
 
@@ -59,7 +60,8 @@ int main(int argc, char** argv) {
   app.add_option("--segment-updates", options.segment_updates, "correct from wall segments")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
 
-  constexpr double kDeg = 180 / std::numbers::pi;
+  using tino::geometry::rad_to_deg;
+
   std::vector<test::PatrolRun> runs;
   for (const bool localisation : {true, false}) {
     auto run_options = options;
@@ -72,9 +74,9 @@ int main(int argc, char** argv) {
                options.rounds);
     fmt::print("  {} ({} plans succeeded), {} cycles ({:.0f} s of robot time), {} corrections\n",
                run.failure.empty() ? "completed" : run.failure, run.plans_succeeded.size(), run.errors.size(),
-               run.errors.size() * 0.1, run.corrections);
+               tino::geometry::cycles_to_seconds(run.errors.size()), run.corrections);
     fmt::print("  worst error against the truth: {:.0f} mm, {:.2f} deg\n", run.max_position_mm(),
-               run.max_heading_rad() * kDeg);
+               rad_to_deg(run.max_heading_rad()));
     if (localisation)
       fmt::print("  localisation step, CPU per cycle:   median {:6.1f} us, p95 {:6.1f} us, max {:7.1f} us\n",
                  step.median_us, step.p95_us, step.max_us);
@@ -86,7 +88,7 @@ int main(int argc, char** argv) {
     if (trace)
       for (std::size_t i = 0; i < run.errors.size(); i += 10)
         fmt::print("    {:6.1f} s  {:5.0f} mm  {:5.2f} deg\n", run.errors[i].time_s, run.errors[i].position_mm,
-                   run.errors[i].heading_rad * kDeg);
+                   rad_to_deg(run.errors[i].heading_rad));
     runs.push_back(std::move(run));
   }
   if (!svg.empty()) {

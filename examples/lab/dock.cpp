@@ -5,13 +5,14 @@
 #include <fmt/format.h>
 
 #include "behaviors/register_behaviors.hpp"
+#include "geometry/geometry.hpp"
 
 namespace lab {
 
 namespace {
 
 constexpr double facing_tolerance_rad = 0.1;  // about 6 degrees
-constexpr int facing_budget_cycles = 100;     // 10 s to turn on the spot
+constexpr std::uint64_t facing_budget_cycles = tino::geometry::seconds_to_cycles(10);  // to turn on the spot
 
 tino::executor::Tick ended(tino::executor::Progress progress, std::string why = {}) {
   tino::executor::Tick tick;
@@ -41,7 +42,7 @@ tino::executor::Tick Dock::step() {
   const tino::map::Point east{bench_.x + 1000, bench_.y};
   if (std::abs(lps_.bearing_to(east)) < facing_tolerance_rad) return ended(Progress::succeeded);
   if (++facing_cycles_ > facing_budget_cycles)
-    return ended(Progress::failed, fmt::format("docking in {}: not facing the bench after {:.0f} s", room_, facing_budget_cycles * 0.1));
+    return ended(Progress::failed, fmt::format("docking in {}: not facing the bench after {:.0f} s", room_, tino::geometry::cycles_to_seconds(facing_budget_cycles)));
   blender_.want_face(east);
   return {};
 }

@@ -4,6 +4,8 @@
 // Tino's fuzzy behaviors (goal seeking, avoidance, facing) and registered in
 // dock.cpp; nothing of Tino is edited to add it.
 
+#include <cstdint>
+
 #include "behaviors/vocabulary.hpp"
 
 namespace lab {
@@ -17,7 +19,7 @@ class Dock final : public tino::behaviors::MotionBehavior {
   tino::map::Point bench_;
   std::string room_;
   bool at_bench_ = false;
-  int facing_cycles_ = 0;
+  std::uint64_t facing_cycles_ = 0;
 };
 
 }  // namespace lab

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::activity {
 
 namespace {
@@ -18,9 +20,9 @@ const typename Map::mapped_type* lookup(const Map& map, const BehaviorRequest& r
   return nullptr;
 }
 
+// A limit is read once per cycle: even one shorter than a cycle lasts one.
 std::uint64_t cycles_for(std::chrono::milliseconds limit) {
-  auto cycles = (limit.count() + cycle_time.count() - 1) / cycle_time.count();
-  return static_cast<std::uint64_t>(std::max<long long>(cycles, 1));
+  return std::max<std::uint64_t>(geometry::duration_to_cycles(limit), 1);
 }
 
 }  // namespace

@@ -23,8 +23,6 @@
 
 namespace tino::activity {
 
-inline constexpr std::chrono::milliseconds cycle_time{100};  // Colbert's basic cycle
-
 struct Script {
   // Sensed proposition -> truth value (the shape of a plan::World). Sensing a
   // proposition the world does not mention is an error in the activity.

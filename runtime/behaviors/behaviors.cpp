@@ -1,3 +1,4 @@
+#include "geometry/geometry.hpp"
 #include "behaviors/behaviors.hpp"
 
 #include <algorithm>
@@ -13,7 +14,7 @@ using executor::Tick;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 double distance(map::Point a, map::Point b) { return std::hypot(a.x - b.x, a.y - b.y); }
 
@@ -42,7 +43,7 @@ std::optional<Tick> MotionBehavior::give_up(const std::string& what) {
     return failed(fmt::format("{}: stalled for {} cycles at ({:.0f}, {:.0f})", what, lps_.stalled_cycles(),
                               lps_.pose().x_mm, lps_.pose().y_mm));
   if (steps_ > budget_cycles_)
-    return failed(fmt::format("{}: not there after {:.1f} s", what, budget_cycles_ * 0.1));
+    return failed(fmt::format("{}: not there after {:.1f} s", what, geometry::cycles_to_seconds(budget_cycles_)));
   return std::nullopt;
 }
 
@@ -60,7 +61,7 @@ Tick FollowCorridor::step() {
   const map::Point start = project(robot, corridor_.centre_line);
   if (to_go < tuning_.reached_mm) return done();
   // Past the target along the axis and close to it: as good as reached.
-  if (to_go < 2 * tuning_.reached_mm && std::abs(lps_.bearing_to(target_)) > 100 * kDeg) return done();
+  if (to_go < 2 * tuning_.reached_mm && std::abs(lps_.bearing_to(target_)) > deg_to_rad(100)) return done();
   const map::Point ahead = to_go <= tuning_.lookahead_mm ? target_ : carrot(start, start, target_, tuning_.lookahead_mm);
   blender_.want_goal(ahead);
   blender_.want_avoid();
@@ -80,14 +81,14 @@ Tick PassDoor::step() {
   const map::Point robot = lps_.pose().point();
   const double to_go = distance(robot, to_);
   if (to_go < tuning_.door_reached_mm) return done();
-  if (to_go < 2 * tuning_.door_reached_mm && std::abs(lps_.bearing_to(to_)) > 100 * kDeg) return done();
+  if (to_go < 2 * tuning_.door_reached_mm && std::abs(lps_.bearing_to(to_)) > deg_to_rad(100)) return done();
 
   // A closed door is a wall across the gap: facing the gap, the front sonar's
   // echo comes from the gap itself instead of the room beyond.
   const double gap_ahead = (passage_.gap_mid.x - robot.x) * (to_.x - from_.x) / distance(from_, to_) +
                            (passage_.gap_mid.y - robot.y) * (to_.y - from_.y) / distance(from_, to_);
-  const SonarEcho* front = lps_.sonar_toward(0, 10 * kDeg);
-  const bool facing_gap = std::abs(lps_.bearing_to(passage_.gap_mid)) < 15 * kDeg;
+  const SonarEcho* front = lps_.sonar_toward(0, deg_to_rad(10));
+  const bool facing_gap = std::abs(lps_.bearing_to(passage_.gap_mid)) < deg_to_rad(15);
   if (front && facing_gap && gap_ahead > 0 && gap_ahead < 1500 && front->echo &&
       front->hit().distance() < gap_ahead + 250) {
     blocked_at_mm_ = front->hit().distance();
@@ -158,7 +159,7 @@ bool SenseDoor::within_window(map::Point robot, map::Point point) const {
 double SenseDoor::aim_error(const SonarEcho& sonar) const {
   const map::Point sensor = lps_.to_map(sonar.sensor);
   const map::Point gap = passage_.gap_mid;
-  return normalise_angle(std::atan2(gap.y - sensor.y, gap.x - sensor.x) - (lps_.pose().th_rad + sonar.heading_rad));
+  return geometry::normalise_angle(std::atan2(gap.y - sensor.y, gap.x - sensor.x) - (lps_.pose().th_rad + sonar.heading_rad));
 }
 
 const SonarEcho* SenseDoor::aiming_sonar() const {
@@ -177,7 +178,7 @@ Tick SenseDoor::step() {
     return failed(fmt::format("{} joins {} and {}, and the robot is in {}", door.name, door.joins[0], door.joins[1],
                               place.empty() ? "neither" : place));
   }
-  const Pose& pose = lps_.pose();
+  const geometry::Pose& pose = lps_.pose();
   if (!positioned_) {
     if (lps_.distance_to(*point_) >= tuning_.reached_mm) {
       blender_.want_goal(*point_);

@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::behaviors {
 
 using executor::Progress;
@@ -25,7 +27,7 @@ Tick DetectLight::step() {
   if (lps_.cycle() != last_cycle_) {
     // One sample per SIP; the heading turned since the last one counts toward the revolution.
     last_cycle_ = lps_.cycle();
-    if (started_) turned_rad_ += std::abs(normalise_angle(lps_.pose().th_rad - last_heading_));
+    if (started_) turned_rad_ += std::abs(geometry::normalise_angle(lps_.pose().th_rad - last_heading_));
     started_ = true;
     last_heading_ = lps_.pose().th_rad;
     brightest_ = std::max(brightest_, *level);

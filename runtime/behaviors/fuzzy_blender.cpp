@@ -8,11 +8,11 @@
 
 #include <fl/Headers.h>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::behaviors {
 
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180;
 
 // The rule base. Each rule's first term is its behavior's context.
 constexpr const char* kRules[] = {
@@ -162,15 +162,15 @@ MotionCommand FuzzyBlender::evaluate(const Lps& lps) {
   inputs_.cxt_face = face_context_;
   inputs_.cxt_avoid = avoid_context_;
   if (target) {
-    inputs_.goal_bearing_deg = lps.bearing_to(*target) / kDeg;
+    inputs_.goal_bearing_deg = geometry::rad_to_deg(lps.bearing_to(*target));
     inputs_.goal_distance_mm = lps.distance_to(*target);
   }
-  inputs_.front_mm = lps.clearance(-20 * kDeg, 20 * kDeg);
-  inputs_.front_left_mm = lps.clearance(25 * kDeg, 55 * kDeg);
-  inputs_.front_right_mm = lps.clearance(-55 * kDeg, -25 * kDeg);
-  inputs_.left_mm = lps.clearance(55 * kDeg, 110 * kDeg);
-  inputs_.right_mm = lps.clearance(-110 * kDeg, -55 * kDeg);
-  inputs_.side_balance_mm = lps.clearance(25 * kDeg, 100 * kDeg) - lps.clearance(-100 * kDeg, -25 * kDeg);
+  inputs_.front_mm = lps.clearance(geometry::deg_to_rad(-20), geometry::deg_to_rad(20));
+  inputs_.front_left_mm = lps.clearance(geometry::deg_to_rad(25), geometry::deg_to_rad(55));
+  inputs_.front_right_mm = lps.clearance(geometry::deg_to_rad(-55), geometry::deg_to_rad(-25));
+  inputs_.left_mm = lps.clearance(geometry::deg_to_rad(55), geometry::deg_to_rad(110));
+  inputs_.right_mm = lps.clearance(geometry::deg_to_rad(-110), geometry::deg_to_rad(-55));
+  inputs_.side_balance_mm = lps.clearance(geometry::deg_to_rad(25), geometry::deg_to_rad(100)) - lps.clearance(geometry::deg_to_rad(-100), geometry::deg_to_rad(-25));
 
   auto& e = *engine_;
   e.cxt_goto->setValue(inputs_.cxt_goto);
@@ -188,7 +188,7 @@ MotionCommand FuzzyBlender::evaluate(const Lps& lps) {
 
   MotionCommand command;
   command.vel_mm_s = std::min(e.speed->getValue(), max_speed_);
-  command.rot_vel_rad_s = e.turn->getValue() * kDeg;
+  command.rot_vel_rad_s = geometry::deg_to_rad(e.turn->getValue());
   if (!std::isfinite(command.vel_mm_s) || !std::isfinite(command.rot_vel_rad_s)) return {};
   return command;
 }

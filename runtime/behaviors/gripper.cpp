@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::behaviors {
 
 using executor::Progress;
@@ -32,7 +34,7 @@ void GripperSequence::stop() noexcept {
 std::optional<Tick> GripperSequence::trouble() {
   ++steps_;
   if (!lps_.gripper()) return fail("the robot reports no gripper");
-  if (steps_ > tuning_.max_cycles) return fail(fmt::format("not done after {:.0f} s", tuning_.max_cycles * 0.1));
+  if (steps_ > tuning_.max_cycles) return fail(fmt::format("not done after {:.0f} s", geometry::cycles_to_seconds(tuning_.max_cycles)));
   return std::nullopt;
 }
 

@@ -4,11 +4,9 @@
 #include <cmath>
 #include <numbers>
 
-namespace tino::behaviors {
+#include "geometry/geometry.hpp"
 
-namespace {
-constexpr double kDeg = std::numbers::pi / 180;
-}
+namespace tino::behaviors {
 
 double Local::distance() const { return std::hypot(x, y); }
 double Local::bearing_rad() const { return std::atan2(y, x); }
@@ -17,13 +15,7 @@ Local SonarEcho::hit() const {
   return {sensor.x + range_mm * std::cos(heading_rad), sensor.y + range_mm * std::sin(heading_rad)};
 }
 
-double normalise_angle(double rad) {
-  rad = std::remainder(rad, 2 * std::numbers::pi);
-  if (rad <= -std::numbers::pi) rad += 2 * std::numbers::pi;
-  return rad;
-}
-
-Lps::Lps(const map::Map& map, pioneer::RobotParams params, Pose start, LpsOptions options)
+Lps::Lps(const map::Map& map, pioneer::RobotParams params, geometry::Pose start, LpsOptions options)
     : map_(map), params_(std::move(params)), anchor_(start), options_(options), pose_(start) {}
 
 void Lps::update(const pioneer::RobotState& state) {
@@ -32,7 +24,7 @@ void Lps::update(const pioneer::RobotState& state) {
   const double c = std::cos(anchor_.th_rad), s = std::sin(anchor_.th_rad);
   pose_.x_mm = anchor_.x_mm + c * state.x_mm - s * state.y_mm;
   pose_.y_mm = anchor_.y_mm + s * state.x_mm + c * state.y_mm;
-  pose_.th_rad = normalise_angle(anchor_.th_rad + state.th_rad);
+  pose_.th_rad = geometry::normalise_angle(anchor_.th_rad + state.th_rad);
   cycle_ = state.sip_count;
   vel_mm_s_ = state.vel_mm_s;
   stalled_cycles_ = (state.left_stall || state.right_stall) ? stalled_cycles_ + 1 : 0;
@@ -44,7 +36,7 @@ void Lps::update(const pioneer::RobotState& state) {
   for (const auto& sonar : state.sonars) {
     SonarEcho echo;
     echo.range_mm = sonar.range_mm;
-    echo.heading_rad = sonar.pose.heading_deg * kDeg;
+    echo.heading_rad = geometry::deg_to_rad(sonar.pose.heading_deg);
     echo.sensor = {sonar.pose.x_mm, sonar.pose.y_mm};
     echo.echo = sonar.updated_at_sip > 0 && sonar.range_mm > 0 && sonar.range_mm < params_.max_sonar_range_mm - 1;
     echo.fresh = sonar.updated_at_sip == state.sip_count;
@@ -56,18 +48,18 @@ void Lps::update(const pioneer::RobotState& state) {
   });
 }
 
-void Lps::relocate(const Pose& pose) {
+void Lps::relocate(const geometry::Pose& pose) {
   // Each kept echo keeps its place in the robot's frame.
   for (auto& point : points_) {
     const Local local = to_robot(point.where);
     const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad);
     point.where = {pose.x_mm + c * local.x - s * local.y, pose.y_mm + s * local.x + c * local.y};
   }
-  anchor_.th_rad = normalise_angle(pose.th_rad - odometry_.th_rad);
+  anchor_.th_rad = geometry::normalise_angle(pose.th_rad - odometry_.th_rad);
   const double c = std::cos(anchor_.th_rad), s = std::sin(anchor_.th_rad);
   anchor_.x_mm = pose.x_mm - (c * odometry_.x_mm - s * odometry_.y_mm);
   anchor_.y_mm = pose.y_mm - (s * odometry_.x_mm + c * odometry_.y_mm);
-  pose_ = {pose.x_mm, pose.y_mm, normalise_angle(pose.th_rad)};
+  pose_ = {pose.x_mm, pose.y_mm, geometry::normalise_angle(pose.th_rad)};
 }
 
 Local Lps::to_robot(map::Point p) const {
@@ -99,7 +91,7 @@ const SonarEcho* Lps::sonar_toward(double bearing_rad, double tolerance_rad) con
   const SonarEcho* best = nullptr;
   double best_error = tolerance_rad;
   for (const auto& sonar : sonars_) {
-    const double error = std::abs(normalise_angle(sonar.heading_rad - bearing_rad));
+    const double error = std::abs(geometry::normalise_angle(sonar.heading_rad - bearing_rad));
     if (error <= best_error) {
       best_error = error;
       best = &sonar;

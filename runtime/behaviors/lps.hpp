@@ -9,16 +9,12 @@
 #include <optional>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "pioneer/robot_params.hpp"
 #include "pioneer/robot_state.hpp"
 
 namespace tino::behaviors {
-
-struct Pose {
-  double x_mm = 0, y_mm = 0, th_rad = 0;  // map frame; th counter-clockwise from +x
-  map::Point point() const { return {x_mm, y_mm}; }
-};
 
 // A point in the robot's frame: x forward, y to the left (mm).
 struct Local {
@@ -36,8 +32,6 @@ struct SonarEcho {
   Local hit() const;           // where the echo came from, robot frame
 };
 
-double normalise_angle(double rad);  // into (-pi, pi]
-
 // A sonar echo kept in the LPS (map frame) for a while: a Polaroid sonar
 // misses surfaces seen at a slant (specular reflection), so the last few
 // seconds of echoes describe the surroundings better than the last ping.
@@ -54,19 +48,19 @@ struct LpsOptions {
 class Lps {
  public:
   // `start` is where the robot stood (map frame) when its odometry read (0, 0, 0).
-  Lps(const map::Map& map, pioneer::RobotParams params, Pose start, LpsOptions options = {});
+  Lps(const map::Map& map, pioneer::RobotParams params, geometry::Pose start, LpsOptions options = {});
 
   void update(const pioneer::RobotState& state);
 
   const map::Map& map() const { return map_; }
   const pioneer::RobotParams& params() const { return params_; }
-  const Pose& pose() const { return pose_; }
+  const geometry::Pose& pose() const { return pose_; }
   // The odometry of the last state, in the odometry's own frame.
-  const Pose& odometry() const { return odometry_; }
+  const geometry::Pose& odometry() const { return odometry_; }
   // From now on the robot is at `pose`: the odometry is re-anchored there and
   // the kept echoes move with the robot, so that they stay where they were
   // seen relative to it.
-  void relocate(const Pose& pose);
+  void relocate(const geometry::Pose& pose);
   std::uint64_t cycle() const { return cycle_; }
   const std::vector<SonarEcho>& sonars() const { return sonars_; }
   // Cycles in a row with a wheel stalled (0 when moving freely).
@@ -92,10 +86,10 @@ class Lps {
  private:
   const map::Map& map_;
   pioneer::RobotParams params_;
-  Pose anchor_;    // the map pose where the odometry would read (0, 0, 0)
+  geometry::Pose anchor_;  // the map pose where the odometry would read (0, 0, 0)
   LpsOptions options_;
-  Pose odometry_;
-  Pose pose_;
+  geometry::Pose odometry_;
+  geometry::Pose pose_;
   std::vector<ObstaclePoint> points_;
   std::uint64_t cycle_ = 0;
   std::vector<SonarEcho> sonars_;

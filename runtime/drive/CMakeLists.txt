@@ -4,4 +4,4 @@ target_include_directories(tino_drive_script PUBLIC ${PROJECT_SOURCE_DIR}/runtim
 target_link_libraries(tino_drive_script PUBLIC fmt::fmt)
 
 add_executable(tino-drive main.cpp)
-target_link_libraries(tino-drive PRIVATE tino_pioneer tino_program tino_drive_script CLI11::CLI11)
+target_link_libraries(tino-drive PRIVATE tino_geometry tino_pioneer tino_program tino_drive_script CLI11::CLI11)

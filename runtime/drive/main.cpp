@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <unistd.h>
 
@@ -13,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "drive/script.hpp"
+#include "geometry/geometry.hpp"
 #include "pioneer/endpoint.hpp"
 #include "pioneer/link.hpp"
 #include "program/exit_code.hpp"
@@ -20,14 +20,12 @@
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
-
 std::string status_line(const tino::pioneer::RobotState& s) {
   std::string sonar;
   for (std::size_t i = 0; i < s.sonars.size(); ++i)
     sonar += s.sonars[i].updated_at_sip ? fmt::format(" {:.0f}", s.sonars[i].range_mm) : std::string(" -");
   return fmt::format("sip {:6} | x {:8.0f} y {:8.0f} th {:7.1f} deg | v {:5.0f} w {:6.1f} | {:4.1f} V{}{} | sonar{}",
-                     s.sip_count, s.x_mm, s.y_mm, s.th_rad / kDeg, s.vel_mm_s, s.rot_vel_rad_s / kDeg, s.battery_v,
+                     s.sip_count, s.x_mm, s.y_mm, tino::geometry::rad_to_deg(s.th_rad), s.vel_mm_s, tino::geometry::rad_to_deg(s.rot_vel_rad_s), s.battery_v,
                      s.left_stall || s.right_stall ? " STALL" : "", s.motors_on ? "" : " motors-off", sonar);
 }
 
@@ -129,19 +127,19 @@ int main(int argc, char** argv) {
       using K = drive::Step::Kind;
       switch (step.kind) {
         case K::vel: link.set_velocity(step.a); break;
-        case K::rvel: link.set_rot_velocity(step.a * kDeg); break;
-        case K::head: link.set_heading(step.a * kDeg); break;
+        case K::rvel: link.set_rot_velocity(geometry::deg_to_rad(step.a)); break;
+        case K::head: link.set_heading(geometry::deg_to_rad(step.a)); break;
         case K::vel2: link.set_wheel_velocities(step.a, step.b); break;
         case K::stop: link.stop(); break;
         case K::sonar: link.set_sonar(step.a != 0); break;
         case K::seto: link.reset_odometry(); break;
-        case K::wait: ok = wait_sips(static_cast<std::uint64_t>(std::lround(step.a * 10))); break;
+        case K::wait: ok = wait_sips(static_cast<std::uint64_t>(std::lround(step.a * geometry::kCyclesPerSecond))); break;
       }
       if (!ok) break;
     }
     if (ok) link.stop(), ok = wait_sips(5);
   } else {
-    ok = wait_sips(duration > 0 ? static_cast<std::uint64_t>(std::lround(duration * 10)) : UINT64_MAX);
+    ok = wait_sips(duration > 0 ? static_cast<std::uint64_t>(std::lround(duration * geometry::kCyclesPerSecond)) : UINT64_MAX);
   }
   show(true);
   if (!quiet && tty) fmt::print("\n");

@@ -4,16 +4,17 @@
 #include <stdexcept>
 #include <utility>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::executor {
 
 using activity::Outcome;
 
 namespace {
 
+// A limit is read once per cycle: even one shorter than a cycle lasts one.
 std::uint64_t cycles_for(std::chrono::milliseconds limit) {
-  const auto period = activity::cycle_time.count();
-  const auto cycles = (limit.count() + period - 1) / period;
-  return static_cast<std::uint64_t>(std::max<long long>(cycles, 1));
+  return std::max<std::uint64_t>(geometry::duration_to_cycles(limit), 1);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@
 #include "activity/activity.hpp"
 #include "activity/adopted_activities.hpp"
 #include "activity/executor.hpp"
-#include "activity/scripted_executor.hpp"  // TraceEntry, RunResult, cycle_time
+#include "activity/scripted_executor.hpp"  // TraceEntry, RunResult
 #include "executor/behavior_catalogue.hpp"
 
 namespace tino::executor {

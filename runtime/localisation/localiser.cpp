@@ -4,18 +4,19 @@
 #include <cmath>
 #include <limits>
 
+#include "geometry/geometry.hpp"
 #include "localisation/beam_model.hpp"
 
 namespace tino::localisation {
 
 namespace {
 
-map::Point compose(const behaviors::Pose& pose, map::Point local) {
+map::Point compose(const geometry::Pose& pose, map::Point local) {
   const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad);
   return {pose.x_mm + c * local.x - s * local.y, pose.y_mm + s * local.x + c * local.y};
 }
 
-map::Point relative(const behaviors::Pose& pose, map::Point p) {
+map::Point relative(const geometry::Pose& pose, map::Point p) {
   const double dx = p.x - pose.x_mm, dy = p.y - pose.y_mm;
   const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad);
   return {c * dx + s * dy, -s * dx + c * dy};
@@ -62,10 +63,10 @@ void Localiser::set_enabled(bool on) {
   options_.enabled = on;
 }
 
-behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
+geometry::Pose Localiser::update(const behaviors::Lps& lps) {
   last_step_ = {};
   if (!options_.enabled) return lps.pose();
-  const behaviors::Pose& odometry = lps.odometry();
+  const geometry::Pose& odometry = lps.odometry();
   if (!filter_) {
     filter_.emplace(lps.pose(), options_.filter);
     last_odometry_ = odometry;
@@ -74,7 +75,7 @@ behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
   }
   // The wheels' step as the sim and a Pioneer integrate it: a distance along
   // the mean heading and a turn.
-  const double turn = behaviors::normalise_angle(odometry.th_rad - last_odometry_.th_rad);
+  const double turn = geometry::normalise_angle(odometry.th_rad - last_odometry_.th_rad);
   const double mid = last_odometry_.th_rad + turn / 2;
   const double distance = (odometry.x_mm - last_odometry_.x_mm) * std::cos(mid) +
                           (odometry.y_mm - last_odometry_.y_mm) * std::sin(mid);
@@ -83,7 +84,7 @@ behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
   travel_since_extraction_mm_ += std::abs(distance);
   turn_since_extraction_rad_ += std::abs(turn);
 
-  const behaviors::Pose before_echoes = filter_->pose();
+  const geometry::Pose before_echoes = filter_->pose();
   if (options_.echo_updates) correct_from_echoes(lps);
   if (relocaliser_.options().enabled) {
     std::vector<RecentEcho> fresh;
@@ -101,12 +102,12 @@ behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
 }
 
 void Localiser::remember_echoes(const behaviors::Lps& lps) {
-  const behaviors::Pose pose = filter_->pose();
+  const geometry::Pose pose = filter_->pose();
   for (const auto& sonar : lps.sonars()) {
     if (!sonar.echo || !sonar.fresh) continue;
     const behaviors::Local hit = sonar.hit();
     echoes_.push_back({{compose(pose, {hit.x, hit.y}), compose(pose, {sonar.sensor.x, sonar.sensor.y}),
-                        behaviors::normalise_angle(pose.th_rad + sonar.heading_rad)},
+                        geometry::normalise_angle(pose.th_rad + sonar.heading_rad)},
                        lps.cycle()});
   }
   while (!echoes_.empty() && echoes_.front().cycle + options_.window_cycles <= lps.cycle()) echoes_.pop_front();
@@ -115,7 +116,7 @@ void Localiser::remember_echoes(const behaviors::Lps& lps) {
 void Localiser::correct_from_echoes(const behaviors::Lps& lps) {
   for (const auto& sonar : lps.sonars()) {
     if (!sonar.echo || !sonar.fresh) continue;
-    const behaviors::Pose pose = filter_->pose();
+    const geometry::Pose pose = filter_->pose();
     const map::Point sensor = compose(pose, {sonar.sensor.x, sonar.sensor.y});
     const double axis = pose.th_rad + sonar.heading_rad;
     // The wall whose expected return is nearest the reading; a wall that
@@ -171,13 +172,13 @@ void Localiser::correct_from_echoes(const behaviors::Lps& lps) {
 
 void Localiser::relocalise(std::uint64_t cycle) {
   last_step_.searched = true;
-  const behaviors::Pose estimate = filter_->pose();
+  const geometry::Pose estimate = filter_->pose();
   const std::uint64_t since = cycle > options_.relocaliser.search_window_cycles ? cycle - options_.relocaliser.search_window_cycles : 0;
   std::vector<RecentEcho> recent;
   for (const auto& echo : echoes_) {
     if (echo.cycle <= since) continue;
     const map::Point where = relative(estimate, echo.point.where), sensor = relative(estimate, echo.point.sensor);
-    recent.push_back({sensor, behaviors::normalise_angle(echo.point.beam_rad - estimate.th_rad),
+    recent.push_back({sensor, geometry::normalise_angle(echo.point.beam_rad - estimate.th_rad),
                       std::hypot(where.x - sensor.x, where.y - sensor.y)});
   }
   last_step_.relocalised = relocaliser_.search(walls_, estimate, recent);
@@ -187,13 +188,13 @@ void Localiser::relocalise(std::uint64_t cycle) {
 void Localiser::correct_from_walls(std::uint64_t cycle) {
   last_extraction_ = cycle;
   travel_since_extraction_mm_ = turn_since_extraction_rad_ = 0;
-  const behaviors::Pose before = filter_->pose();
+  const geometry::Pose before = filter_->pose();
   std::vector<EchoPoint> local;
   local.reserve(echoes_.size());
   for (const auto& echo : echoes_) {
     const map::Point sensor = relative(before, echo.point.sensor);
     local.push_back({relative(before, echo.point.where), sensor,
-                     behaviors::normalise_angle(echo.point.beam_rad - before.th_rad)});
+                     geometry::normalise_angle(echo.point.beam_rad - before.th_rad)});
   }
   auto extraction = options_.extraction;
   extraction.seed = cycle;  // repeatable, and not the same draws every time
@@ -207,7 +208,7 @@ void Localiser::correct_from_walls(std::uint64_t cycle) {
     Eigen::Matrix2d noise;
     noise << wall.var_alpha, wall.cov_alpha_r, wall.cov_alpha_r, wall.var_r;
     noise *= reuse;
-    const behaviors::Pose pose = filter_->pose();
+    const geometry::Pose pose = filter_->pose();
     const map::Point a = compose(pose, wall.a), b = compose(pose, wall.b);
     std::optional<LineInnovation> best;
     int best_line = -1;
@@ -235,13 +236,13 @@ void Localiser::correct_from_walls(std::uint64_t cycle) {
   move_echoes(before);
 }
 
-void Localiser::move_echoes(const behaviors::Pose& before) {
-  const behaviors::Pose after = filter_->pose();
+void Localiser::move_echoes(const geometry::Pose& before) {
+  const geometry::Pose after = filter_->pose();
   if (after.x_mm == before.x_mm && after.y_mm == before.y_mm && after.th_rad == before.th_rad) return;
   for (auto& echo : echoes_) {
     echo.point.where = compose(after, relative(before, echo.point.where));
     echo.point.sensor = compose(after, relative(before, echo.point.sensor));
-    echo.point.beam_rad = behaviors::normalise_angle(echo.point.beam_rad + after.th_rad - before.th_rad);
+    echo.point.beam_rad = geometry::normalise_angle(echo.point.beam_rad + after.th_rad - before.th_rad);
   }
 }
 

@@ -16,6 +16,7 @@
 #include <optional>
 
 #include "behaviors/lps.hpp"
+#include "geometry/geometry.hpp"
 #include "localisation/map_walls.hpp"
 #include "localisation/pose_filter.hpp"
 #include "localisation/relocaliser.hpp"
@@ -70,7 +71,7 @@ class Localiser {
 
   // One cycle, after the LPS took the robot's state: the pose the LPS should
   // take. The first call starts the estimate at the LPS's pose.
-  behaviors::Pose update(const behaviors::Lps& lps);
+  geometry::Pose update(const behaviors::Lps& lps);
 
   bool enabled() const { return options_.enabled; }
   // Switching off leaves the LPS on odometry from where it is; switching on
@@ -93,12 +94,12 @@ class Localiser {
   void correct_from_echoes(const behaviors::Lps& lps);
   void relocalise(std::uint64_t cycle);
   // The rigid motion from the estimate `before` to the current one, applied to the echoes.
-  void move_echoes(const behaviors::Pose& before);
+  void move_echoes(const geometry::Pose& before);
 
   WallMap walls_;
   LocaliserOptions options_;
   std::optional<PoseFilter> filter_;
-  behaviors::Pose last_odometry_;
+  geometry::Pose last_odometry_;
   std::deque<Echo> echoes_;
   double travel_since_extraction_mm_ = 0, turn_since_extraction_rad_ = 0;
   std::uint64_t last_extraction_ = 0;

@@ -5,17 +5,18 @@
 
 #include "behaviors/artifacts.hpp"
 #include "behaviors/lps.hpp"
+#include "geometry/geometry.hpp"
 
 namespace tino::localisation {
 
 namespace {
 
 // Two lines closer than this are one (maps are drawn to the millimetre).
-constexpr double kSameLineRad = 0.5 * std::numbers::pi / 180;
+constexpr double kSameLineRad = geometry::deg_to_rad(0.5);
 constexpr double kSameLineMm = 20;
 
 bool same_line(const Line& a, const Line& b) {
-  const double turn = std::abs(behaviors::normalise_angle(a.alpha_rad - b.alpha_rad));
+  const double turn = std::abs(geometry::normalise_angle(a.alpha_rad - b.alpha_rad));
   if (turn < kSameLineRad) return std::abs(a.r_mm - b.r_mm) < kSameLineMm;
   // A line through the origin may come out with the opposite normal.
   if (std::abs(turn - std::numbers::pi) < kSameLineRad) return a.r_mm + b.r_mm < kSameLineMm;

@@ -7,12 +7,13 @@
 
 #include <Eigen/Eigenvalues>
 
+#include "geometry/geometry.hpp"
 #include "localisation/beam_model.hpp"
 
 namespace tino::localisation {
 
-PoseFilter::PoseFilter(behaviors::Pose start, FilterOptions options) : options_(options) {
-  state_ << start.x_mm, start.y_mm, behaviors::normalise_angle(start.th_rad), 1, 1;
+PoseFilter::PoseFilter(geometry::Pose start, FilterOptions options) : options_(options) {
+  state_ << start.x_mm, start.y_mm, geometry::normalise_angle(start.th_rad), 1, 1;
   covariance_.setZero();
   covariance_.diagonal() << std::pow(options_.start_sigma_mm, 2), std::pow(options_.start_sigma_mm, 2),
       std::pow(options_.start_sigma_rad, 2), std::pow(options_.scale_sigma, 2), std::pow(options_.scale_sigma, 2);
@@ -25,7 +26,7 @@ void PoseFilter::predict(double distance_mm, double turn_rad) {
   const double c = std::cos(mid), s = std::sin(mid);
   state_(0) += distance * c;
   state_(1) += distance * s;
-  state_(2) = behaviors::normalise_angle(theta + turn);
+  state_(2) = geometry::normalise_angle(theta + turn);
 
   // Jacobians of the motion with respect to the state and to the wheels' readings.
   Covariance f = Covariance::Identity();
@@ -67,7 +68,7 @@ LineInnovation PoseFilter::innovation(const Line& observed, const Eigen::Matrix2
   result.jacobian(0, 2) = -1;
   result.jacobian(1, 0) = -sign * c;
   result.jacobian(1, 1) = -sign * s;
-  result.innovation << behaviors::normalise_angle(observed.alpha_rad - alpha), observed.r_mm - r;
+  result.innovation << geometry::normalise_angle(observed.alpha_rad - alpha), observed.r_mm - r;
   result.covariance = result.jacobian * covariance_ * result.jacobian.transpose() + noise;
   result.mahalanobis2 = result.innovation.dot(result.covariance.inverse() * result.innovation);
   return result;
@@ -104,10 +105,10 @@ std::optional<RangeInnovation> PoseFilter::innovation(const SonarReading& readin
   return result;
 }
 
-void PoseFilter::reset_pose(behaviors::Pose pose, const Eigen::Matrix3d& covariance) {
+void PoseFilter::reset_pose(geometry::Pose pose, const Eigen::Matrix3d& covariance) {
   state_(0) = pose.x_mm;
   state_(1) = pose.y_mm;
-  state_(2) = behaviors::normalise_angle(pose.th_rad);
+  state_(2) = geometry::normalise_angle(pose.th_rad);
   covariance_.topRightCorner<3, 2>().setZero();
   covariance_.bottomLeftCorner<2, 3>().setZero();
   covariance_.topLeftCorner<3, 3>() = covariance;

@@ -12,6 +12,7 @@
 #include <Eigen/LU>
 
 #include "behaviors/lps.hpp"
+#include "geometry/geometry.hpp"
 #include "localisation/map_walls.hpp"
 
 namespace tino::localisation {
@@ -53,7 +54,7 @@ class PoseFilter {
     double range_mm = 0;
   };
 
-  PoseFilter(behaviors::Pose start, FilterOptions options = {});
+  PoseFilter(geometry::Pose start, FilterOptions options = {});
 
   // The wheels report `distance_mm` along their mean heading and `turn_rad`.
   void predict(double distance_mm, double turn_rad);
@@ -68,9 +69,9 @@ class PoseFilter {
   void correct(const Innovation<N>& innovation);
   // A relocalisation: the pose is `pose` with `covariance` (x, y, theta) and
   // independent of the odometry scales, which keep what they have learnt.
-  void reset_pose(behaviors::Pose pose, const Eigen::Matrix3d& covariance);
+  void reset_pose(geometry::Pose pose, const Eigen::Matrix3d& covariance);
 
-  behaviors::Pose pose() const { return {state_(0), state_(1), state_(2)}; }
+  geometry::Pose pose() const { return {state_(0), state_(1), state_(2)}; }
   const State& state() const { return state_; }
   const Covariance& covariance() const { return covariance_; }
   // One standard deviation of the position (the larger axis, mm) and the heading (rad).
@@ -88,7 +89,7 @@ void PoseFilter::correct(const Innovation<N>& measured) {
   const Eigen::Matrix<double, 5, N> gain =
       covariance_ * measured.jacobian.transpose() * measured.covariance.inverse();
   state_ += gain * measured.innovation;
-  state_(2) = behaviors::normalise_angle(state_(2));
+  state_(2) = geometry::normalise_angle(state_(2));
   // Joseph's form keeps the covariance symmetric and positive.
   const Covariance keep = Covariance::Identity() - gain * measured.jacobian;
   const Eigen::Matrix<double, N, N> noise =

@@ -11,7 +11,7 @@ const DistanceField& Relocaliser::field(const WallMap& walls) {
   return *field_;
 }
 
-bool Relocaliser::lost(const WallMap& walls, const behaviors::Pose& estimate, const std::vector<RecentEcho>& fresh,
+bool Relocaliser::lost(const WallMap& walls, const geometry::Pose& estimate, const std::vector<RecentEcho>& fresh,
                        int echoes_used, double distance_mm, double turn_rad) {
   if (!options_.enabled) return false;
   field(walls);
@@ -72,7 +72,7 @@ Relocaliser::Score Relocaliser::score(map::Point at, const std::vector<map::Poin
   return result;
 }
 
-std::optional<Relocalisation> Relocaliser::search(const WallMap& walls, const behaviors::Pose& estimate,
+std::optional<Relocalisation> Relocaliser::search(const WallMap& walls, const geometry::Pose& estimate,
                                                   const std::vector<RecentEcho>& echoes) {
   ++searches_;
   wait_cycles_ = options_.retry_cycles;
@@ -80,16 +80,16 @@ std::optional<Relocalisation> Relocaliser::search(const WallMap& walls, const be
   field(walls);
 
   struct Candidate {
-    behaviors::Pose pose;
+    geometry::Pose pose;
     Score score;
   };
   std::vector<Candidate> scored;
-  auto grid = [&](const behaviors::Pose& centre, double radius_mm, double step_mm, double half_turn_rad, double step_rad) {
+  auto grid = [&](const geometry::Pose& centre, double radius_mm, double step_mm, double half_turn_rad, double step_rad) {
     const int steps = static_cast<int>(std::round(radius_mm / step_mm));
     const int turns = static_cast<int>(std::round(half_turn_rad / step_rad));
     // Heading by heading: the beams' ends turn once, then move with the position.
     for (int k = -turns; k <= turns; ++k) {
-      const double heading = behaviors::normalise_angle(centre.th_rad + k * step_rad);
+      const double heading = geometry::normalise_angle(centre.th_rad + k * step_rad);
       const auto ends = beam_ends(heading, echoes);
       for (int i = -steps; i <= steps; ++i) {
         for (int j = -steps; j <= steps; ++j) {
@@ -124,7 +124,7 @@ std::optional<Relocalisation> Relocaliser::search(const WallMap& walls, const be
     // Along a corridor many poses explain the echoes as well: the spread says how far the search can tell.
     if (candidate.score.cost > options_.near_best_cost_factor * best.score.cost + options_.near_best_margin_mm2) continue;
     const Eigen::Vector3d d(candidate.pose.x_mm - best.pose.x_mm, candidate.pose.y_mm - best.pose.y_mm,
-                            behaviors::normalise_angle(candidate.pose.th_rad - best.pose.th_rad));
+                            geometry::normalise_angle(candidate.pose.th_rad - best.pose.th_rad));
     spread += d * d.transpose();
     ++near_best;
   }

@@ -73,7 +73,7 @@ struct RecentEcho {
 };
 
 struct Relocalisation {
-  behaviors::Pose pose;
+  geometry::Pose pose;
   Eigen::Matrix3d covariance;         // x, y, theta
   double inlier_share = 0;            // of the echoes, at the new pose
   double estimate_inlier_share = 0;   // at the estimate it replaces
@@ -86,11 +86,11 @@ class Relocaliser {
 
   // Each cycle, with the cycle's fresh echoes in the estimate's frame and the
   // odometry's step: whether the estimate looks lost and a search is due.
-  bool lost(const WallMap& walls, const behaviors::Pose& estimate, const std::vector<RecentEcho>& fresh,
+  bool lost(const WallMap& walls, const geometry::Pose& estimate, const std::vector<RecentEcho>& fresh,
             int echoes_used, double distance_mm, double turn_rad);
   // The best pose around `estimate` for `echoes`, when it is clearly better
   // than `estimate`. Detection starts again afterwards either way.
-  std::optional<Relocalisation> search(const WallMap& walls, const behaviors::Pose& estimate,
+  std::optional<Relocalisation> search(const WallMap& walls, const geometry::Pose& estimate,
                                        const std::vector<RecentEcho>& echoes);
 
   const RelocaliserOptions& options() const { return options_; }

@@ -8,6 +8,7 @@
 #include <random>
 
 #include "behaviors/lps.hpp"
+#include "geometry/geometry.hpp"
 
 namespace tino::localisation {
 
@@ -68,7 +69,7 @@ Fit fit_line(const std::vector<map::Point>& points) {
   double alpha = direction + std::numbers::pi / 2;
   double r = cx * std::cos(alpha) + cy * std::sin(alpha);
   if (r < 0) alpha += std::numbers::pi, r = -r;
-  Fit fit{{behaviors::normalise_angle(alpha), r}, {cx, cy}, 0};
+  Fit fit{{geometry::normalise_angle(alpha), r}, {cx, cy}, 0};
   const double ux = std::cos(direction), uy = std::sin(direction);
   for (const auto& p : points) {
     const double t = (p.x - cx) * ux + (p.y - cy) * uy;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "geometry/geometry.hpp"
 #include "plan/probability.hpp"
 #include "replan/onboard_planner.hpp"
 
@@ -40,7 +41,7 @@ Replanner::~Replanner() = default;
 
 bool Replanner::has_task(const std::string& activity) const { return planner_->task(activity) != nullptr; }
 
-std::string Replanner::time_prefix() const { return fmt::format("{:6.1f} s  ", static_cast<double>(cycle_) * 0.1); }
+std::string Replanner::time_prefix() const { return fmt::format("{:6.1f} s  ", geometry::cycles_to_seconds(cycle_)); }
 
 void Replanner::observe_pose(map::Point pose, std::uint64_t cycle) {
   cycle_ = cycle;

@@ -1,19 +1,18 @@
 #include "robot/controller.hpp"
 
-#include <numbers>
-
 #include "behaviors/standard_vocabulary.hpp"
+#include "geometry/geometry.hpp"
 
 namespace tino::robot {
 
 Controller::Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, pioneer::RobotParams params,
-                       behaviors::Pose start, executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
+                       geometry::Pose start, executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
     : lps_(map, std::move(params), start),
       localiser_(map),
       catalogue_(vocabulary, lps_, blender_, tuning),
       executor_(catalogue_, std::move(hooks)) {}
 
-Controller::Controller(const map::Map& map, pioneer::RobotParams params, behaviors::Pose start,
+Controller::Controller(const map::Map& map, pioneer::RobotParams params, geometry::Pose start,
                        executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
     : Controller(map, behaviors::standard_vocabulary(), std::move(params), start, std::move(hooks), tuning) {}
 
@@ -26,9 +25,9 @@ behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
   return blender_.evaluate(lps_);
 }
 
-behaviors::Pose home_pose(const map::Map& map) {
+geometry::Pose home_pose(const map::Map& map) {
   if (const auto home = map.robot_home())
-    return {home->x_mm, home->y_mm, home->th_deg * std::numbers::pi / 180};
+    return {home->x_mm, home->y_mm, geometry::deg_to_rad(home->th_deg)};
   return {};
 }
 

@@ -13,6 +13,7 @@
 #include "behaviors/lps.hpp"
 #include "behaviors/vocabulary.hpp"
 #include "executor/robot_executor.hpp"
+#include "geometry/geometry.hpp"
 #include "localisation/localiser.hpp"
 #include "map/map.hpp"
 #include "pioneer/robot_params.hpp"
@@ -25,9 +26,9 @@ class Controller {
   // `map` and `vocabulary` must outlive the controller; `start` is the
   // robot's map pose where its odometry reads zero.
   Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, pioneer::RobotParams params,
-             behaviors::Pose start, executor::ExecutorHooks hooks = {}, behaviors::BehaviorTuning tuning = {});
+             geometry::Pose start, executor::ExecutorHooks hooks = {}, behaviors::BehaviorTuning tuning = {});
   // With the standard vocabulary.
-  Controller(const map::Map& map, pioneer::RobotParams params, behaviors::Pose start, executor::ExecutorHooks hooks = {},
+  Controller(const map::Map& map, pioneer::RobotParams params, geometry::Pose start, executor::ExecutorHooks hooks = {},
              behaviors::BehaviorTuning tuning = {});
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
@@ -64,6 +65,6 @@ class Controller {
 };
 
 // The map pose a robot starts from: the map's RobotHome, else the origin.
-behaviors::Pose home_pose(const map::Map& map);
+geometry::Pose home_pose(const map::Map& map);
 
 }  // namespace tino::robot

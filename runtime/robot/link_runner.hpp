@@ -10,6 +10,7 @@
 #include <string>
 
 #include "activity/activity.hpp"
+#include "geometry/geometry.hpp"
 #include "pioneer/link.hpp"
 #include "program/exit_code.hpp"
 #include "robot/controller.hpp"
@@ -17,7 +18,7 @@
 namespace tino::robot {
 
 struct RunLimits {
-  std::uint64_t max_cycles = 6000;                 // 10 minutes of robot time
+  std::uint64_t max_cycles = geometry::seconds_to_cycles(600);  // 10 minutes of robot time
   std::chrono::milliseconds max_wall{std::chrono::minutes(15)};
 };
 

@@ -1,7 +1,6 @@
 #include "robot/robot_program.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -11,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "behaviors/standard_vocabulary.hpp"
+#include "geometry/geometry.hpp"
 #include "pioneer/endpoint.hpp"
 #include "pioneer/link.hpp"
 #include "program/exit_code.hpp"
@@ -44,12 +44,12 @@ behaviors::Vocabulary robot_vocabulary(const RobotProgram& program) {
   return vocabulary;
 }
 
-std::optional<behaviors::Pose> parse_pose(const std::string& text) {
+std::optional<geometry::Pose> parse_pose(const std::string& text) {
   std::istringstream in(text);
   double x = 0, y = 0, th = 0;
   char c1 = 0, c2 = 0;
   if (!(in >> x >> c1 >> y >> c2 >> th) || c1 != ',' || c2 != ',' || !(in >> std::ws).eof()) return std::nullopt;
-  return behaviors::Pose{x, y, th * std::numbers::pi / 180};
+  return geometry::Pose{x, y, geometry::deg_to_rad(th)};
 }
 
 }  // namespace
@@ -104,7 +104,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   } catch (const std::exception& e) {
     return fail(program, e.what());
   }
-  behaviors::Pose start = home_pose(map);
+  geometry::Pose start = home_pose(map);
   if (!start_text.empty()) {
     const auto pose = parse_pose(start_text);
     if (!pose) return fail(program, fmt::format("--start `{}`: expected x,y,th_deg", start_text));
@@ -152,16 +152,16 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   if (!quiet && identity)
     fmt::print("robot: {} ({} {}), {} sonars; map {}; start ({:.0f}, {:.0f}, {:.0f} deg) in {}\n", identity->name,
                identity->robot_class, identity->subclass, params->sonars.size(), map_file, start.x_mm, start.y_mm,
-               start.th_rad * 180 / std::numbers::pi, map.place_at(start.point()));
+               geometry::rad_to_deg(start.th_rad), map.place_at(start.point()));
 
   executor::ExecutorHooks hooks;
   if (!quiet) {
     hooks.started = [](const activity::TraceEntry& entry) {
-      fmt::print("{:6.1f} s  start {}{}\n", entry.started * 0.1, entry.action.empty() ? "" : entry.action + " ",
+      fmt::print("{:6.1f} s  start {}{}\n", geometry::cycles_to_seconds(entry.started), entry.action.empty() ? "" : entry.action + " ",
                  entry.action.empty() ? describe(entry.behavior) : "[" + describe(entry.behavior) + "]");
     };
     hooks.ended = [](const activity::TraceEntry& entry, const std::string& why) {
-      fmt::print("{:6.1f} s  end   {}{}\n", entry.ended * 0.1, describe(entry), why.empty() ? "" : ": " + why);
+      fmt::print("{:6.1f} s  end   {}{}\n", geometry::cycles_to_seconds(entry.ended), describe(entry), why.empty() ? "" : ": " + why);
     };
   }
   if (replanner) {
@@ -177,7 +177,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
     };
   }
   RunLimits limits;
-  limits.max_cycles = static_cast<std::uint64_t>(std::ceil(max_time_s * 10));
+  limits.max_cycles = geometry::seconds_to_cycles(max_time_s);
   limits.max_wall = std::chrono::hours(24);
   RunReport report;
   try {
@@ -194,7 +194,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
                interrupts.signal());
   fmt::print("{} {} after {:.1f} s of robot time ({} cycles, {:.1f} s wall); localised at ({:.0f}, {:.0f}) in {}\n",
              activity_name, report.stopped_because.empty() ? std::string(to_string(report.outcome)) : "stopped: " + report.stopped_because,
-             report.cycles * 0.1, report.cycles, report.wall_s, pose.x_mm, pose.y_mm,
+             geometry::cycles_to_seconds(report.cycles), report.cycles, report.wall_s, pose.x_mm, pose.y_mm,
              map.place_at(pose.point()).empty() ? "no known place" : map.place_at(pose.point()));
   return program::code(exit_code_for(report));
 }

@@ -4,16 +4,11 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::sim {
 
-double normalize_angle(double a) {
-  a = std::remainder(a, 2 * std::numbers::pi);
-  if (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
-  return a;
-}
-
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180;
 
 // Toward the target with the acceleration limit when speeding up and the
 // deceleration limit when slowing down or reversing.
@@ -28,16 +23,16 @@ double braking_speed(double remaining, double decel, double max) {
 }
 }  // namespace
 
-DiffDrive::DiffDrive(const pioneer::RobotParams& params, Pose2 start) : params_(params) {
+DiffDrive::DiffDrive(const pioneer::RobotParams& params, geometry::Pose start) : params_(params) {
   limits_.max_vel_mm_s = params.max_vel_mm_s;
-  limits_.max_rot_vel_rad_s = params.max_rot_vel_deg_s * kDegToRad;
+  limits_.max_rot_vel_rad_s = geometry::deg_to_rad(params.max_rot_vel_deg_s);
   state_.pose = start;
 }
 
 void DiffDrive::set_vel(double v) { wheels_ = false; trans_ = Trans::velocity; vel_target_ = v; }
 void DiffDrive::set_rot_vel(double w) { wheels_ = false; rot_ = Rot::velocity; rot_target_ = w; }
 void DiffDrive::set_wheels(double l, double r) { wheels_ = true; left_target_ = l; right_target_ = r; }
-void DiffDrive::set_heading(double th) { wheels_ = false; rot_ = Rot::heading; heading_target_ = normalize_angle(th); }
+void DiffDrive::set_heading(double th) { wheels_ = false; rot_ = Rot::heading; heading_target_ = geometry::normalise_angle(th); }
 void DiffDrive::add_heading(double d) {
   const double base = rot_ == Rot::heading && !wheels_ ? heading_target_ : state_.pose.th_rad;
   set_heading(base + d);
@@ -56,7 +51,7 @@ void DiffDrive::set_motors_enabled(bool on) {
     state_.vel_mm_s = state_.rot_vel_rad_s = 0;
   }
 }
-void DiffDrive::set_pose(Pose2 pose) { state_.pose = pose; }
+void DiffDrive::set_pose(geometry::Pose pose) { state_.pose = pose; }
 
 double DiffDrive::desired_vel() const {
   if (trans_ == Trans::position)
@@ -66,8 +61,8 @@ double DiffDrive::desired_vel() const {
 
 double DiffDrive::desired_rot_vel() const {
   if (rot_ == Rot::heading) {
-    const double err = normalize_angle(heading_target_ - state_.pose.th_rad);
-    if (std::abs(err) < 0.2 * kDegToRad) return 0;
+    const double err = geometry::normalise_angle(heading_target_ - state_.pose.th_rad);
+    if (std::abs(err) < geometry::deg_to_rad(0.2)) return 0;
     return braking_speed(err, limits_.rot_decel_rad_s2, limits_.max_rot_vel_rad_s);
   }
   return std::clamp(rot_target_, -limits_.max_rot_vel_rad_s, limits_.max_rot_vel_rad_s);
@@ -99,7 +94,7 @@ void DiffDrive::step(double dt, const World& world) {
   const double th_mid = s.pose.th_rad + s.rot_vel_rad_s * dt / 2;
   const Point from{s.pose.x_mm, s.pose.y_mm};
   const Point to{from.x + s.vel_mm_s * dt * std::cos(th_mid), from.y + s.vel_mm_s * dt * std::sin(th_mid)};
-  s.pose.th_rad = normalize_angle(s.pose.th_rad + s.rot_vel_rad_s * dt);
+  s.pose.th_rad = geometry::normalise_angle(s.pose.th_rad + s.rot_vel_rad_s * dt);
 
   const bool trying = std::abs(v_des) > 0 || std::abs(s.vel_mm_s) > 0;
   const double before = world.clearance(from), after = world.clearance(to);

@@ -6,14 +6,11 @@
 
 #include <cstdint>
 
+#include "geometry/geometry.hpp"
 #include "pioneer/robot_params.hpp"
 #include "sim/world.hpp"
 
 namespace tino::sim {
-
-struct Pose2 {
-  double x_mm = 0, y_mm = 0, th_rad = 0;
-};
 
 struct DriveLimits {
   double max_vel_mm_s = 400, max_rot_vel_rad_s = 1.745;
@@ -22,7 +19,7 @@ struct DriveLimits {
 };
 
 struct DriveState {
-  Pose2 pose;                      // ground truth, map frame
+  geometry::Pose pose;             // ground truth, map frame
   double vel_mm_s = 0, rot_vel_rad_s = 0;
   double left_mm_s = 0, right_mm_s = 0;
   bool left_stall = false, right_stall = false;
@@ -32,7 +29,7 @@ struct DriveState {
 
 class DiffDrive {
  public:
-  DiffDrive(const pioneer::RobotParams& params, Pose2 start);
+  DiffDrive(const pioneer::RobotParams& params, geometry::Pose start);
 
   void set_vel(double mm_s);
   void set_rot_vel(double rad_s);
@@ -42,7 +39,7 @@ class DiffDrive {
   void move(double mm);
   void stop();                           // all targets to zero, decelerating
   void set_motors_enabled(bool on);
-  void set_pose(Pose2 pose);
+  void set_pose(geometry::Pose pose);
   DriveLimits& limits() { return limits_; }
   const DriveLimits& limits() const { return limits_; }
 
@@ -67,7 +64,5 @@ class DiffDrive {
   double left_target_ = 0, right_target_ = 0;
   double move_remaining_ = 0;
 };
-
-double normalize_angle(double rad);  // into (-pi, pi]
 
 }  // namespace tino::sim

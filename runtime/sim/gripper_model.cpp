@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::sim {
 
 using pioneer::GripperCommand;
@@ -22,7 +24,7 @@ void GripperModel::command(int value) {
   }
 }
 
-void GripperModel::step(double dt, World& world, const Pose2& robot) {
+void GripperModel::step(double dt, World& world, const geometry::Pose& robot) {
   const auto approach = [dt](double& at, double target, double travel_s) {
     const double step = dt / travel_s;
     at = std::abs(target - at) <= step ? target : at + std::copysign(step, target - at);
@@ -47,7 +49,7 @@ void GripperModel::step(double dt, World& world, const Pose2& robot) {
   }
 }
 
-pioneer::GripperSwitches GripperModel::switches(const World& world, const Pose2& robot) const {
+pioneer::GripperSwitches GripperModel::switches(const World& world, const geometry::Pose& robot) const {
   pioneer::GripperSwitches s;
   s.paddles_open = paddles_ == 0;
   s.lift_at_limit = lift_ == 0 || lift_ == 1;

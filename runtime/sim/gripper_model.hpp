@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "geometry/geometry.hpp"
 #include "pioneer/gripper.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/world.hpp"
@@ -23,8 +24,8 @@ class GripperModel {
 
   // GRIPPER's argument; unknown values are ignored (as the firmware does).
   void command(int value);
-  void step(double dt, World& world, const Pose2& robot);
-  pioneer::GripperSwitches switches(const World& world, const Pose2& robot) const;
+  void step(double dt, World& world, const geometry::Pose& robot);
+  pioneer::GripperSwitches switches(const World& world, const geometry::Pose& robot) const;
   const std::optional<std::string>& held() const { return held_; }
 
  private:

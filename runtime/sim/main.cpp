@@ -3,7 +3,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <numbers>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -12,6 +11,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "map/tokens.hpp"
 #include "pioneer/robot_params.hpp"
@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
     if (!w || !h) return fail(fmt::format("--camera-size `{}`: expected WxH, e.g. 320x120", camera_size));
     head.width = static_cast<int>(*w);
     head.height = static_cast<int>(*h);
-    head.tilt_rad = camera_tilt_deg * std::numbers::pi / 180;
+    head.tilt_rad = geometry::deg_to_rad(camera_tilt_deg);
     if (camera_k1 != 0)
       head.left_lens = head.right_lens = {camera_k1, (head.width - 1) / 2.0, (head.height - 1) / 2.0, head.width, head.height};
     if (specs.size() > 1) return fail("--camera-port with several robots: the camera is on the first robot only; run one robot");
@@ -196,7 +196,7 @@ int main(int argc, char** argv) {
     for (const auto& w : words)
       if (auto n = map::parse_number(w)) v.push_back(*n);
     if (words.size() != 3 || v.size() != 3) return fail(fmt::format("--start `{}`: expected x,y,th_deg", start));
-    options.start = sim::Pose2{v[0], v[1], v[2] * std::numbers::pi / 180};
+    options.start = geometry::Pose{v[0], v[1], geometry::deg_to_rad(v[2])};
   }
   options.robot_name = name;
   options.trace_path = trace;
@@ -215,7 +215,7 @@ int main(int argc, char** argv) {
       robot_options.robot_name = specs[i].name;
       robot_options.trace_path = per_robot(trace, specs[i].name, several);
       if (i > 0 && i < homes.size())
-        robot_options.start = sim::Pose2{homes[i].x_mm, homes[i].y_mm, homes[i].th_deg * std::numbers::pi / 180};
+        robot_options.start = geometry::Pose{homes[i].x_mm, homes[i].y_mm, geometry::deg_to_rad(homes[i].th_deg)};
       else if (i > 0)
         robot_options.start.reset();
       sim::ServerOptions robot_server = server;
@@ -252,7 +252,7 @@ int main(int argc, char** argv) {
       const auto snap = servers[i]->snapshot();
       fmt::print("tino-sim: {} stopped after {:.1f} s simulated, robot at ({:.0f}, {:.0f}) mm, {:.1f} deg\n",
                  specs[i].name, snap.time_s, snap.truth.pose.x_mm, snap.truth.pose.y_mm,
-                 snap.truth.pose.th_rad * 180 / std::numbers::pi);
+                 geometry::rad_to_deg(snap.truth.pose.th_rad));
       for (const auto& [package, place] : snap.packages)
         fmt::print("tino-sim: {} package {} in {}\n", specs[i].name, package, place.empty() ? "no place" : place);
     }

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 
+#include "geometry/geometry.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/world.hpp"
 
@@ -17,6 +18,6 @@ struct PhotocellModel {
   double lamp = 215;     // added when facing a lit lamp squarely
 };
 
-std::uint8_t photocell_reading(const World& world, const Pose2& robot, const PhotocellModel& model = {});
+std::uint8_t photocell_reading(const World& world, const geometry::Pose& robot, const PhotocellModel& model = {});
 
 }  // namespace tino::sim

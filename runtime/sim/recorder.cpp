@@ -1,10 +1,11 @@
 #include "sim/recorder.hpp"
 
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include <fmt/format.h>
+
+#include "geometry/geometry.hpp"
 
 namespace tino::sim {
 
@@ -18,7 +19,7 @@ Recorder::Recorder(const std::string& trace_path) {
 void Recorder::record(const TraceSample& s) {
   samples_.push_back(s);
   if (!trace_) return;
-  constexpr double deg = 180 / std::numbers::pi;
+  constexpr double deg = geometry::rad_to_deg(1);
   *trace_ << fmt::format("{:.3f} {:.1f} {:.1f} {:.2f} {:.1f} {:.1f} {:.2f} {:.1f} {:.2f} {}\n", s.t_s, s.truth.x_mm,
                          s.truth.y_mm, s.truth.th_rad * deg, s.odometry.x_mm, s.odometry.y_mm,
                          s.odometry.th_rad * deg, s.vel_mm_s, s.rot_vel_rad_s * deg, s.stall ? 1 : 0);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/scenario.hpp"
 #include "sim/world.hpp"
@@ -16,7 +17,7 @@ namespace tino::sim {
 
 struct TraceSample {
   double t_s = 0;
-  Pose2 truth, odometry;
+  geometry::Pose truth, odometry;
   double vel_mm_s = 0, rot_vel_rad_s = 0;
   bool stall = false;
 };

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
 #include "sim/protocol_session.hpp"
 #include "sim/tcp_listener.hpp"
 
@@ -47,7 +48,7 @@ struct SimServer::Impl {
   std::uint64_t faults_of_closed_sessions = 0;
 
   std::chrono::nanoseconds period() const {
-    return std::chrono::nanoseconds(static_cast<long long>(Simulation::kCycleS * 1e9 / options.speed));
+    return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::duration<double>(geometry::kCycle) / options.speed);
   }
 
   void observe(const std::shared_ptr<ProtocolSession>& session) {

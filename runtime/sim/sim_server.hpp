@@ -15,6 +15,7 @@
 #include <thread>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "pioneer/rate_limited_log.hpp"
 #include "sim/simulation.hpp"
 
@@ -36,7 +37,7 @@ struct SimSnapshot {
   double time_s = 0;
   std::uint64_t cycles = 0;
   DriveState truth;
-  Pose2 odometry;
+  geometry::Pose odometry;
   std::vector<double> sonar_mm;
   bool client_open = false;
   std::size_t clients_waiting = 0;                 // TCP clients queued behind the driving one

@@ -4,14 +4,14 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::sim {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180;
-
-Pose2 start_pose(const World& world, const SimulationOptions& options) {
+geometry::Pose start_pose(const World& world, const SimulationOptions& options) {
   if (options.start) return *options.start;
-  if (auto home = world.map().robot_home()) return {home->x_mm, home->y_mm, home->th_deg * kDegToRad};
+  if (auto home = world.map().robot_home()) return {home->x_mm, home->y_mm, geometry::deg_to_rad(home->th_deg)};
   return {};
 }
 
@@ -39,7 +39,7 @@ Simulation::Simulation(World world, pioneer::RobotParams params, Scenario scenar
 
 pioneer::RobotIdentity Simulation::identity() const { return {options_.robot_name, "Pioneer", params_.subclass}; }
 
-Pose2 Simulation::odometry() const { return odometry_; }
+geometry::Pose Simulation::odometry() const { return odometry_; }
 
 void Simulation::command(const pioneer::DecodedCommand& cmd) {
   using pioneer::Command;
@@ -53,10 +53,10 @@ void Simulation::command(const pioneer::DecodedCommand& cmd) {
       break;
     case Command::setv: if (arg > 0) limits.max_vel_mm_s = std::min<double>(arg, params_.max_vel_mm_s); break;
     case Command::setrv:
-      if (arg > 0) limits.max_rot_vel_rad_s = std::min<double>(arg, params_.max_rot_vel_deg_s) * kDegToRad;
+      if (arg > 0) limits.max_rot_vel_rad_s = geometry::deg_to_rad(std::min<double>(arg, params_.max_rot_vel_deg_s));
       break;
     case Command::setra:
-      if (arg > 0) limits.rot_accel_rad_s2 = limits.rot_decel_rad_s2 = arg * kDegToRad;
+      if (arg > 0) limits.rot_accel_rad_s2 = limits.rot_decel_rad_s2 = geometry::deg_to_rad(arg);
       break;
     case Command::seto:
       odometry_origin_ = drive_.state().pose;
@@ -64,15 +64,15 @@ void Simulation::command(const pioneer::DecodedCommand& cmd) {
       break;
     case Command::move: drive_.move(arg); break;
     case Command::rotate:
-    case Command::rvel: drive_.set_rot_vel(arg * kDegToRad); break;
+    case Command::rvel: drive_.set_rot_vel(geometry::deg_to_rad(arg)); break;
     case Command::vel: drive_.set_vel(arg); break;
     case Command::head: {
       // The robot turns until its odometry reads the heading asked for.
-      const double odometric_turn = normalize_angle(arg * kDegToRad - odometry_.th_rad);
+      const double odometric_turn = geometry::normalise_angle(geometry::deg_to_rad(arg) - odometry_.th_rad);
       drive_.set_heading(drive_.state().pose.th_rad + odometric_turn / (1 + options_.odometry_turn_error));
       break;
     }
-    case Command::dhead: drive_.add_heading(arg * kDegToRad); break;
+    case Command::dhead: drive_.add_heading(geometry::deg_to_rad(arg)); break;
     case Command::vel2: {
       const auto [left, right] = pioneer::split_vel2(arg);
       drive_.set_wheels(left * params_.vel2_divisor, right * params_.vel2_divisor);
@@ -119,11 +119,11 @@ pioneer::RobotConfig Simulation::config() const {
   c.rot_vel_top = static_cast<int>(params_.max_rot_vel_deg_s);
   c.trans_vel_top = static_cast<int>(params_.max_vel_mm_s);
   const auto& limits = drive_.limits();
-  c.rot_accel_top = c.rot_accel = static_cast<int>(std::lround(limits.rot_accel_rad_s2 / kDegToRad));
-  c.rot_decel = static_cast<int>(std::lround(limits.rot_decel_rad_s2 / kDegToRad));
+  c.rot_accel_top = c.rot_accel = static_cast<int>(std::lround(geometry::rad_to_deg(limits.rot_accel_rad_s2)));
+  c.rot_decel = static_cast<int>(std::lround(geometry::rad_to_deg(limits.rot_decel_rad_s2)));
   c.trans_accel_top = c.trans_accel = static_cast<int>(std::lround(limits.accel_mm_s2));
   c.trans_decel = static_cast<int>(std::lround(limits.decel_mm_s2));
-  c.rot_vel_max = static_cast<int>(std::lround(limits.max_rot_vel_rad_s / kDegToRad));
+  c.rot_vel_max = static_cast<int>(std::lround(geometry::rad_to_deg(limits.max_rot_vel_rad_s)));
   c.trans_vel_max = static_cast<int>(std::lround(limits.max_vel_mm_s));
   c.has_gripper = true;
   c.rear_sonar = params_.sonars.size() > 8;
@@ -135,7 +135,7 @@ pioneer::SimStat Simulation::sim_stat() const {
   pioneer::SimStat s;
   s.true_x_mm = static_cast<std::int32_t>(std::lround(pose.x_mm));
   s.true_y_mm = static_cast<std::int32_t>(std::lround(pose.y_mm));
-  s.true_th_deg = static_cast<std::int32_t>(std::lround(normalize_angle(pose.th_rad) / kDegToRad));
+  s.true_th_deg = static_cast<std::int32_t>(std::lround(geometry::rad_to_deg(geometry::normalise_angle(pose.th_rad))));
   return s;
 }
 
@@ -144,12 +144,12 @@ std::uint8_t Simulation::gripper_switches() const {
 }
 
 void Simulation::set_true_pose(const pioneer::TruePose& pose) {
-  drive_.set_pose({static_cast<double>(pose.x_mm), static_cast<double>(pose.y_mm), pose.th_deg * kDegToRad});
+  drive_.set_pose({static_cast<double>(pose.x_mm), static_cast<double>(pose.y_mm), geometry::deg_to_rad(pose.th_deg)});
 }
 
-void Simulation::integrate_odometry(const Pose2& before, const Pose2& after) {
+void Simulation::integrate_odometry(const geometry::Pose& before, const geometry::Pose& after) {
   // The step as the wheels measured it: a distance along the mean heading and a turn.
-  const double turn = normalize_angle(after.th_rad - before.th_rad);
+  const double turn = geometry::normalise_angle(after.th_rad - before.th_rad);
   const double mid = before.th_rad + turn / 2;
   const double distance = (after.x_mm - before.x_mm) * std::cos(mid) + (after.y_mm - before.y_mm) * std::sin(mid);
   const double measured_turn = turn * (1 + options_.odometry_turn_error);
@@ -157,15 +157,15 @@ void Simulation::integrate_odometry(const Pose2& before, const Pose2& after) {
   const double measured = distance * (1 + options_.odometry_distance_error);
   odometry_.x_mm += measured * std::cos(odo_mid);
   odometry_.y_mm += measured * std::sin(odo_mid);
-  odometry_.th_rad = normalize_angle(odometry_.th_rad + measured_turn);
+  odometry_.th_rad = geometry::normalise_angle(odometry_.th_rad + measured_turn);
 }
 
 void Simulation::advance_cycle() {
-  const int steps = static_cast<int>(std::lround(kCycleS / kStepS));
+  const int steps = static_cast<int>(std::lround(geometry::kCycleS / kStepS));
   bool stalled = false;
   for (int i = 0; i < steps; ++i) {
     apply_scheduled_changes();
-    const Pose2 before = drive_.state().pose;
+    const geometry::Pose before = drive_.state().pose;
     drive_.step(kStepS, world_);
     gripper_.step(kStepS, world_, drive_.state().pose);
     integrate_odometry(before, drive_.state().pose);
@@ -214,7 +214,7 @@ pioneer::RawSip Simulation::sip() {
   t.digin = 0xFF; t.digout = 0xFF;
   if (p3) {
     t.battery_x10 = 130; t.charge_state = 0;
-    t.rot_vel_x10 = clamp16(s.rot_vel_rad_s / kDegToRad * 10);
+    t.rot_vel_x10 = clamp16(geometry::rad_to_deg(s.rot_vel_rad_s) * 10);
     t.fault_flags = 0; t.lat_vel = 0; t.temperature = -127; t.state_of_charge = 0;
   }
   return sip;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "pioneer/command.hpp"
 #include "pioneer/robot_params.hpp"
 #include "pioneer/simulator_packets.hpp"
@@ -42,7 +43,7 @@ class RobotBackend {
 
 struct SimulationOptions {
   std::string robot_name = "tino-sim";
-  std::optional<Pose2> start;   // default: the map's first RobotHome, else the origin
+  std::optional<geometry::Pose> start;  // default: the map's first RobotHome, else the origin
   std::uint64_t seed = 1;
   SonarOptions sonar;
   std::string trace_path;
@@ -56,7 +57,6 @@ struct SimulationOptions {
 class Simulation final : public RobotBackend {
  public:
   static constexpr double kStepS = 0.01;   // physics step
-  static constexpr double kCycleS = 0.1;   // one SIP
 
   Simulation(World world, pioneer::RobotParams params, Scenario scenario, SimulationOptions options);
 
@@ -73,7 +73,7 @@ class Simulation final : public RobotBackend {
   void advance_cycle();
   double time_s() const { return steps_ * kStepS; }
   const DriveState& truth() const { return drive_.state(); }
-  Pose2 odometry() const;
+  geometry::Pose odometry() const;
   const World& world() const { return world_; }
   const GripperModel& gripper() const { return gripper_; }
   const pioneer::RobotParams& params() const { return params_; }
@@ -84,7 +84,7 @@ class Simulation final : public RobotBackend {
 
  private:
   void apply_scheduled_changes();
-  void integrate_odometry(const Pose2& before, const Pose2& after);
+  void integrate_odometry(const geometry::Pose& before, const geometry::Pose& after);
   pioneer::RobotParams params_;
   World world_;
   Scenario scenario_;
@@ -93,8 +93,8 @@ class Simulation final : public RobotBackend {
   SonarModel sonar_;
   GripperModel gripper_;
   Recorder recorder_;
-  Pose2 odometry_origin_;  // where the odometry was last zeroed, in the map
-  Pose2 odometry_;         // integrated from the wheels' motion, with the errors
+  geometry::Pose odometry_origin_;  // where the odometry was last zeroed, in the map
+  geometry::Pose odometry_;  // integrated from the wheels' motion, with the errors
   std::uint64_t steps_ = 0;
   std::size_t next_door_change_ = 0, next_light_change_ = 0;
   bool sonar_on_ = true;

@@ -4,23 +4,24 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::sim {
 namespace {
-constexpr double kDegToRad = std::numbers::pi / 180;
 }
 
 SonarModel::SonarModel(pioneer::RobotParams params, SonarOptions options, std::uint64_t seed)
     : params_(std::move(params)), options_(options), rng_(seed) {}
 
 double SonarModel::echo_probability(double incidence) const {
-  const double deg = incidence / kDegToRad;
+  const double deg = geometry::rad_to_deg(incidence);
   if (deg <= options_.specular_start_deg) return 1;
   if (deg >= options_.specular_full_deg) return options_.residual_echo;
   const double t = (deg - options_.specular_start_deg) / (options_.specular_full_deg - options_.specular_start_deg);
   return 1 - t * (1 - options_.residual_echo);
 }
 
-std::vector<double> SonarModel::read(const World& world, const Pose2& robot) {
+std::vector<double> SonarModel::read(const World& world, const geometry::Pose& robot) {
   std::vector<double> ranges;
   ranges.reserve(params_.sonars.size());
   std::uniform_real_distribution<double> coin(0, 1);
@@ -30,11 +31,11 @@ std::vector<double> SonarModel::read(const World& world, const Pose2& robot) {
   const int rays = std::max(1, options_.rays_per_beam);
   for (const auto& sonar : params_.sonars) {
     const Point origin{robot.x_mm + c * sonar.x_mm - s * sonar.y_mm, robot.y_mm + s * sonar.x_mm + c * sonar.y_mm};
-    const double axis = robot.th_rad + sonar.heading_deg * kDegToRad;
+    const double axis = robot.th_rad + geometry::deg_to_rad(sonar.heading_deg);
     double best = max_range;
     bool echo = false;
     for (int i = 0; i < rays; ++i) {
-      const double offset = rays == 1 ? 0 : (-1 + 2.0 * i / (rays - 1)) * options_.beam_half_width_deg * kDegToRad;
+      const double offset = rays == 1 ? 0 : (-1 + 2.0 * i / (rays - 1)) * geometry::deg_to_rad(options_.beam_half_width_deg);
       const auto hit = world.cast_ray(origin, axis + offset, max_range);
       // The coin is tossed for every ray, hit or not, so that the random
       // stream (and so a seeded run) does not depend on the geometry.

@@ -9,6 +9,7 @@
 #include <random>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "pioneer/robot_params.hpp"
 #include "sim/diff_drive.hpp"
 #include "sim/world.hpp"
@@ -30,7 +31,7 @@ class SonarModel {
  public:
   SonarModel(pioneer::RobotParams params, SonarOptions options, std::uint64_t seed);
   // One range per transducer (mm); the maximum range when no echo returns.
-  std::vector<double> read(const World& world, const Pose2& robot);
+  std::vector<double> read(const World& world, const geometry::Pose& robot);
   // Probability that a ray at this incidence echoes back.
   double echo_probability(double incidence_rad) const;
   const SonarOptions& options() const { return options_; }

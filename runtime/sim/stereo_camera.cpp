@@ -273,7 +273,7 @@ void StereoCamera::finish(const Eye& eye, cv::Mat& out) {
   remapped_.convertTo(out, CV_8U);  // saturating
 }
 
-stereo::StereoFrame StereoCamera::render(const World& world, const Pose2& robot, double time_s) {
+stereo::StereoFrame StereoCamera::render(const World& world, const geometry::Pose& robot, double time_s) {
   // Every surface within range, in metres, with its texture placement.
   std::vector<Surface> surfaces;
   const double x = robot.x_mm / 1000, y = robot.y_mm / 1000, th = robot.th_rad;

@@ -57,7 +57,7 @@ class StereoCamera {
 
   // Both images for the robot at `robot` (map frame, mm) in `world` now.
   // Grey 8-bit, head.width x head.height; the timestamp is `time_s`.
-  stereo::StereoFrame render(const World& world, const Pose2& robot, double time_s);
+  stereo::StereoFrame render(const World& world, const geometry::Pose& robot, double time_s);
   const StereoHeadGeometry& head() const { return head_; }
 
  private:

@@ -1,3 +1,4 @@
+#include "geometry/geometry.hpp"
 #include "ring_lockstep.hpp"
 
 #include <time.h>
@@ -34,7 +35,7 @@ CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::str
   auto simulation = office_simulation(ring100, scenario, "pion1m", 11, kRingStart);
   pioneer::SipInterpreter interpreter(simulation.params());
   pioneer::RobotState state;
-  robot::Controller controller(ring100, simulation.params(), {kRingStart.x_mm, kRingStart.y_mm, kRingStart.th_rad});
+  robot::Controller controller(ring100, simulation.params(), kRingStart);
   controller.start(*generated::ring100::activities().make("COND_PLAN_FOR_Room100"));
   CycleCosts costs;
   while (controller.running() && costs.controller_wall_us.size() < max_cycles) {
@@ -53,7 +54,7 @@ CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::str
     costs.controller_cpu_us.push_back(cpu3 - cpu2);
     simulation.command({static_cast<std::uint8_t>(pioneer::Command::vel), static_cast<int>(std::lround(command.vel_mm_s)), {}});
     simulation.command({static_cast<std::uint8_t>(pioneer::Command::rvel),
-                        static_cast<int>(std::lround(command.rot_vel_rad_s * 180 / std::numbers::pi)), {}});
+                        static_cast<int>(std::lround(geometry::rad_to_deg(command.rot_vel_rad_s))), {}});
   }
   costs.outcome = controller.executor().outcome();
   return costs;

@@ -15,7 +15,7 @@
 namespace tino::test {
 
 // Where the plan starts: the middle of Corridor28, facing along the row.
-inline constexpr sim::Pose2 kRingStart{139500, 13000, 0};
+inline constexpr geometry::Pose kRingStart{139500, 13000, 0};
 
 // Per cycle, microseconds.
 struct CycleCosts {

@@ -31,7 +31,7 @@ namespace {
 // corridor and the bottom row to its second. (From Corridor1, 34 segments,
 // the localiser's estimate along the row drifts by 2 % of the distance:
 // docs/from-map.md.)
-constexpr sim::Pose2 kStart = test::kRingStart;
+constexpr geometry::Pose kStart = test::kRingStart;
 constexpr const char* kActivity = "COND_PLAN_FOR_Room100";
 constexpr const char* kGoalRoom = "Room100";
 constexpr double kSpeed = test::mission_speed(15);  // as the mission tests run: at 20 a loaded machine starves the robot program of SIPs

@@ -1,3 +1,4 @@
+#include "geometry/geometry.hpp"
 #include "error_plot.hpp"
 
 #include <algorithm>
@@ -36,7 +37,7 @@ double nice_ceiling(double v) {
 std::string error_plot_svg(const std::string& title, const std::vector<ErrorSeries>& series) {
   const Panel panels[] = {
       {"position error", "mm", 300, [](const ErrorSample& s) { return s.position_mm; }},
-      {"heading error", "deg", 5, [](const ErrorSample& s) { return s.heading_rad * 180 / std::numbers::pi; }},
+      {"heading error", "deg", 5, [](const ErrorSample& s) { return geometry::rad_to_deg(s.heading_rad); }},
   };
   double end_s = 1;
   for (const auto& s : series)

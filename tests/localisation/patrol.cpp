@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 
 #include "activity/scripted_executor.hpp"
+#include "geometry/geometry.hpp"
 #include "localisation/localiser.hpp"
 #include "mission/lockstep.hpp"
 #include "robot/controller.hpp"
@@ -29,7 +30,7 @@ std::chrono::nanoseconds thread_cpu_time() {
 
 // After EnterD2: a metre into Room10, facing into it. PATROL's first plan
 // starts here (COND_PLAN_FOR_Room11 plans from Room10) and every round ends here.
-constexpr sim::Pose2 kInRoom10{8950, 10000, std::numbers::pi / 2};
+constexpr geometry::Pose kInRoom10{8950, 10000, std::numbers::pi / 2};
 
 activity::Activity plan(int index) {
   namespace plans = generated::surveillance;
@@ -72,13 +73,13 @@ PatrolRun run_patrol(const map::Map& office, const PatrolOptions& options) {
   localiser_options.enabled = options.localisation;
   localiser_options.echo_updates = options.echo_updates;
   localiser_options.segment_updates = options.segment_updates;
-  robot::Controller controller(office, simulation.params(), {kInRoom10.x_mm, kInRoom10.y_mm, kInRoom10.th_rad});
+  robot::Controller controller(office, simulation.params(), kInRoom10);
   // The localiser is a value: replacing it before the first cycle configures it.
   controller.localiser() = localisation::Localiser(office, localiser_options);
 
   // A shadow of the controller's LPS and localiser, fed the same states: the
   // same computation, timed on its own.
-  behaviors::Lps shadow_lps(office, simulation.params(), {kInRoom10.x_mm, kInRoom10.y_mm, kInRoom10.th_rad});
+  behaviors::Lps shadow_lps(office, simulation.params(), kInRoom10);
   localisation::Localiser shadow(office, localiser_options);
 
   PatrolRun run;
@@ -104,7 +105,7 @@ PatrolRun run_patrol(const map::Map& office, const PatrolOptions& options) {
       const auto& truth = simulation.truth().pose;
       const auto& estimate = controller.lps().pose();
       run.errors.push_back({simulation.time_s(), std::hypot(estimate.x_mm - truth.x_mm, estimate.y_mm - truth.y_mm),
-                            std::abs(behaviors::normalise_angle(estimate.th_rad - truth.th_rad))});
+                            std::abs(geometry::normalise_angle(estimate.th_rad - truth.th_rad))});
     }
     const auto& trace = controller.executor().trace();
     if (controller.running()) {

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
 #include "error_plot.hpp"
 #include "patrol.hpp"
 
@@ -19,8 +20,9 @@ using namespace tino;
 namespace {
 
 constexpr double kBoundMm = 300;
-constexpr double kBoundRad = 5 * std::numbers::pi / 180;
-constexpr double kDeg = 180 / std::numbers::pi;
+constexpr double kBoundRad = tino::geometry::deg_to_rad(5);
+using tino::geometry::deg_to_rad;
+using tino::geometry::rad_to_deg;
 
 test::PatrolOptions five_percent(double sign, bool localisation) {
   test::PatrolOptions options;
@@ -33,7 +35,7 @@ test::PatrolOptions five_percent(double sign, bool localisation) {
 std::string summary(const test::PatrolRun& run) {
   return fmt::format("{} cycles, worst {:.0f} mm and {:.2f} deg, {} corrections; relocaliser: {} searches, {} resets, "
                      "at least {:.0f}% of a window's echoes near a wall{}",
-                     run.errors.size(), run.max_position_mm(), run.max_heading_rad() * kDeg, run.corrections,
+                     run.errors.size(), run.max_position_mm(), rad_to_deg(run.max_heading_rad()), run.corrections,
                      run.relocaliser_searches, run.relocalisations, run.lowest_inlier_share * 100,
                      run.failure.empty() ? "" : "; " + run.failure);
 }
@@ -101,5 +103,5 @@ TEST_CASE("localisation: with exact odometry it does not make the pose worse tha
   MESSAGE(summary(run));
   CHECK(run.completed(options.rounds));
   CHECK(run.max_position_mm() < 100);
-  CHECK(run.max_heading_rad() < 3 / kDeg);
+  CHECK(run.max_heading_rad() < deg_to_rad(3));
 }

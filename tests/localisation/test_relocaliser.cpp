@@ -8,6 +8,7 @@
 #include <numbers>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "localisation/beam_model.hpp"
 #include "localisation/map_walls.hpp"
 #include "localisation/relocaliser.hpp"
@@ -18,14 +19,14 @@ using namespace tino::localisation;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 // Sixteen sonars round the robot, each reading the nearest wall in its beam
 // (door gaps are open), as the simulator's do without noise.
-std::vector<RecentEcho> echoes_at(const WallMap& walls, const behaviors::Pose& truth) {
+std::vector<RecentEcho> echoes_at(const WallMap& walls, const geometry::Pose& truth) {
   std::vector<RecentEcho> echoes;
   for (int i = 0; i < 16; ++i) {
-    const double axis = i * 22.5 * kDeg;
+    const double axis = i * deg_to_rad(22.5);
     const map::Point sensor{200 * std::cos(axis), 200 * std::sin(axis)};
     const double c = std::cos(truth.th_rad), s = std::sin(truth.th_rad);
     const map::Point at{truth.x_mm + c * sensor.x - s * sensor.y, truth.y_mm + s * sensor.x + c * sensor.y};
@@ -43,13 +44,13 @@ std::vector<RecentEcho> echoes_at(const WallMap& walls, const behaviors::Pose& t
 
 TEST_CASE("relocaliser: a metre and 15 degrees off in Room12, the search finds the true pose and says it is clearly better") {
   const WallMap walls(test::office_map());
-  const behaviors::Pose truth{12000, 4000, 30 * kDeg};
-  const behaviors::Pose estimate{12700, 4700, 15 * kDeg};
+  const geometry::Pose truth{12000, 4000, deg_to_rad(30)};
+  const geometry::Pose estimate{12700, 4700, deg_to_rad(15)};
   Relocaliser relocaliser;
   const auto found = relocaliser.search(walls, estimate, echoes_at(walls, truth));
   REQUIRE(found);
   CHECK(std::hypot(found->pose.x_mm - truth.x_mm, found->pose.y_mm - truth.y_mm) < 100);
-  CHECK(std::abs(found->pose.th_rad - truth.th_rad) < 3 * kDeg);
+  CHECK(std::abs(found->pose.th_rad - truth.th_rad) < deg_to_rad(3));
   CHECK(found->inlier_share > 0.9);
   CHECK(found->estimate_inlier_share < 0.5);
   // In a room every direction is seen: the covariance is tight.
@@ -60,7 +61,7 @@ TEST_CASE("relocaliser: a metre and 15 degrees off in Room12, the search finds t
 
 TEST_CASE("relocaliser: at the true pose nothing is clearly better, and a search finds nothing to reset to") {
   const WallMap walls(test::office_map());
-  const behaviors::Pose truth{12000, 4000, 30 * kDeg};
+  const geometry::Pose truth{12000, 4000, deg_to_rad(30)};
   Relocaliser relocaliser;
   CHECK_FALSE(relocaliser.search(walls, truth, echoes_at(walls, truth)));
   CHECK(relocaliser.searches() == 1);
@@ -69,8 +70,8 @@ TEST_CASE("relocaliser: at the true pose nothing is clearly better, and a search
 
 TEST_CASE("relocaliser: lost only when the echoes stay far from the walls and the filter uses next to none for its window while the robot moves") {
   const WallMap walls(test::office_map());
-  const behaviors::Pose truth{12000, 4000, 30 * kDeg};
-  const behaviors::Pose off{12700, 4700, 15 * kDeg};
+  const geometry::Pose truth{12000, 4000, deg_to_rad(30)};
+  const geometry::Pose off{12700, 4700, deg_to_rad(15)};
   const auto echoes = echoes_at(walls, truth);
   const std::uint64_t window = RelocaliserOptions{}.lost_window_cycles;
 

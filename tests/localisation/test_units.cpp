@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
 #include "behaviors/lps.hpp"
 #include "localisation/beam_model.hpp"
 #include "localisation/localiser.hpp"
@@ -19,28 +20,28 @@ using namespace tino;
 using namespace tino::localisation;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180;
-constexpr double kHalfBeam = 12.5 * kDeg;
+using tino::geometry::deg_to_rad;
+constexpr double kHalfBeam = deg_to_rad(12.5);
 const map::Segment kWallNorth{{-5000, 1000}, {5000, 1000}};  // y = 1000
 }  // namespace
 
 TEST_CASE("beam model: square on, the perpendicular distance, off the normal, the edge ray's longer slant") {
-  const auto square = expected_return({0, 0}, 90 * kDeg, kHalfBeam, kWallNorth);
+  const auto square = expected_return({0, 0}, deg_to_rad(90), kHalfBeam, kWallNorth);
   REQUIRE(square);
   CHECK(square->range_mm == doctest::Approx(1000));
   CHECK(square->incidence_rad == doctest::Approx(0).epsilon(1e-9));
   // Inside the lobe the normal is still seen: the same range.
-  CHECK(expected_return({0, 0}, 80 * kDeg, kHalfBeam, kWallNorth)->range_mm == doctest::Approx(1000));
+  CHECK(expected_return({0, 0}, deg_to_rad(80), kHalfBeam, kWallNorth)->range_mm == doctest::Approx(1000));
   // 30 degrees off: the edge nearest the normal is 17.5 degrees off it.
-  const auto slant = expected_return({0, 0}, 60 * kDeg, kHalfBeam, kWallNorth);
+  const auto slant = expected_return({0, 0}, deg_to_rad(60), kHalfBeam, kWallNorth);
   REQUIRE(slant);
-  CHECK(slant->range_mm == doctest::Approx(1000 / std::cos(17.5 * kDeg)));
-  CHECK(slant->incidence_rad == doctest::Approx(17.5 * kDeg));
+  CHECK(slant->range_mm == doctest::Approx(1000 / std::cos(deg_to_rad(17.5))));
+  CHECK(slant->incidence_rad == doctest::Approx(deg_to_rad(17.5)));
   // Looking away, or at a wall that ends before the beam: nothing.
-  CHECK_FALSE(expected_return({0, 0}, -90 * kDeg, kHalfBeam, kWallNorth));
-  CHECK_FALSE(expected_return({0, 0}, 90 * kDeg, kHalfBeam, {{2000, 1000}, {3000, 1000}}));
+  CHECK_FALSE(expected_return({0, 0}, -deg_to_rad(90), kHalfBeam, kWallNorth));
+  CHECK_FALSE(expected_return({0, 0}, deg_to_rad(90), kHalfBeam, {{2000, 1000}, {3000, 1000}}));
   // A wall whose end lies inside the beam: its end, the nearest point in the beam.
-  const auto end = expected_return({0, 0}, 90 * kDeg, kHalfBeam, {{100, 1000}, {3000, 1000}});
+  const auto end = expected_return({0, 0}, deg_to_rad(90), kHalfBeam, {{100, 1000}, {3000, 1000}});
   REQUIRE(end);
   CHECK(end->range_mm == doctest::Approx(std::hypot(100, 1000)));
   CHECK(end->from_end_mm == doctest::Approx(0).epsilon(1e-9));
@@ -53,7 +54,7 @@ TEST_CASE("filter: a scale error shows as growing uncertainty, and a wall's echo
   const double sigma_along = std::sqrt(filter.covariance()(0, 0));
   CHECK(sigma_along > 100);  // 6% of 2 m, the scale's prior
   // The robot is really 200 mm further north: a left sonar reads 800 mm to y = 1000.
-  const auto innovation = filter.innovation(PoseFilter::SonarReading{{0, 100}, 90 * kDeg, 700}, kHalfBeam, 20 * 20,
+  const auto innovation = filter.innovation(PoseFilter::SonarReading{{0, 100}, deg_to_rad(90), 700}, kHalfBeam, 20 * 20,
                                             {{-5000, 1000}, {5000, 1000}});
   REQUIRE(innovation);
   CHECK(innovation->innovation(0) == doctest::Approx(-200));
@@ -68,24 +69,24 @@ TEST_CASE("filter: a scale error shows as growing uncertainty, and a wall's echo
 
 TEST_CASE("filter: a wall seen off its normal corrects the heading after a turn, and teaches the turn scale") {
   PoseFilter filter({0, 0, 0});
-  for (int i = 0; i < 30; ++i) filter.predict(0, 3 * kDeg);  // the wheels say 90 degrees; it turned 95
-  CHECK(filter.pose().th_rad == doctest::Approx(90 * kDeg));
+  for (int i = 0; i < 30; ++i) filter.predict(0, deg_to_rad(3));  // the wheels say 90 degrees; it turned 95
+  CHECK(filter.pose().th_rad == doctest::Approx(deg_to_rad(90)));
   // Standing still before the wall x = -1000: a sonar 85 degrees left of the
   // axis sees it square on (its range says where the robot is, whatever the
   // heading); one 60 degrees left has it 25 degrees off its axis, 12.5 beyond
   // the lobe's edge, so its range is the edge ray's, and says how far the
   // robot turned.
   const map::Segment west{{-1000, -5000}, {-1000, 5000}};
-  const double square_on = 1000, slanted = 1000 / std::cos(12.5 * kDeg);
+  const double square_on = 1000, slanted = 1000 / std::cos(deg_to_rad(12.5));
   for (int i = 0; i < 20; ++i) {
-    for (const auto& reading : {PoseFilter::SonarReading{{0, 0}, 85 * kDeg, square_on},
-                                PoseFilter::SonarReading{{0, 0}, 60 * kDeg, slanted}}) {
+    for (const auto& reading : {PoseFilter::SonarReading{{0, 0}, deg_to_rad(85), square_on},
+                                PoseFilter::SonarReading{{0, 0}, deg_to_rad(60), slanted}}) {
       const auto innovation = filter.innovation(reading, kHalfBeam, 10 * 10, west);
       REQUIRE(innovation);
       filter.correct(*innovation);
     }
   }
-  CHECK(filter.pose().th_rad == doctest::Approx(95 * kDeg).epsilon(0.015));
+  CHECK(filter.pose().th_rad == doctest::Approx(deg_to_rad(95)).epsilon(0.015));
   CHECK(filter.state()(4) > 1.03);  // the turn scale, towards 95/90
 }
 
@@ -94,17 +95,17 @@ TEST_CASE("extraction: a wall seen square on is found where it is, and echoes of
   // A robot driving east along y = 0 with a left sonar: echoes from y = 1000.
   for (int i = 0; i < 15; ++i) {
     const double x = 100.0 * i;
-    echoes.push_back({{x, 1000 + (i % 3 - 1) * 10.0}, {x, 100}, 90 * kDeg});
+    echoes.push_back({{x, 1000 + (i % 3 - 1) * 10.0}, {x, 100}, deg_to_rad(90)});
   }
   // A 30 degree sonar's echoes: nearer than the wall, on a parallel line.
   for (int i = 0; i < 10; ++i) {
     const double x = 100.0 * i;
-    echoes.push_back({{x + 500, 740}, {x, 80}, 30 * kDeg});
+    echoes.push_back({{x + 500, 740}, {x, 80}, deg_to_rad(30)});
   }
   const auto walls = extract_walls(echoes);
   REQUIRE(walls.size() == 1);
   CHECK(walls[0].line.r_mm == doctest::Approx(1000).epsilon(0.01));
-  CHECK(walls[0].line.alpha_rad == doctest::Approx(90 * kDeg).epsilon(0.01));
+  CHECK(walls[0].line.alpha_rad == doctest::Approx(deg_to_rad(90)).epsilon(0.01));
   CHECK(walls[0].points == 15);
   CHECK(walls[0].length() == doctest::Approx(1400).epsilon(0.02));
   CHECK(walls[0].var_r > 0);
@@ -115,7 +116,7 @@ TEST_CASE("extraction: a gap wider than a door splits a wall in two") {
   for (int i = 0; i < 30; ++i) {
     if (i >= 10 && i < 20) continue;  // 1 m without echoes: an open door
     const double x = 100.0 * i;
-    echoes.push_back({{x, 1000}, {x, 100}, 90 * kDeg});
+    echoes.push_back({{x, 1000}, {x, 100}, deg_to_rad(90)});
   }
   CHECK(extract_walls(echoes).size() == 2);
 }

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "pioneer/command.hpp"
 #include "pioneer/robot_state.hpp"
@@ -17,7 +18,7 @@
 namespace tino::test {
 
 inline sim::Simulation office_simulation(const map::Map& map, sim::Scenario scenario, std::string subclass = "pion1m",
-                                         std::uint64_t seed = 7, std::optional<sim::Pose2> start = std::nullopt) {
+                                         std::uint64_t seed = 7, std::optional<geometry::Pose> start = std::nullopt) {
   sim::SimulationOptions options;
   options.seed = seed;
   options.start = start;
@@ -39,7 +40,7 @@ class LockStep {
   void command(const behaviors::MotionCommand& command) {
     simulation_.command({static_cast<std::uint8_t>(pioneer::Command::vel), static_cast<int>(std::lround(command.vel_mm_s)), {}});
     simulation_.command({static_cast<std::uint8_t>(pioneer::Command::rvel),
-                         static_cast<int>(std::lround(command.rot_vel_rad_s * 180 / std::numbers::pi)), {}});
+                         static_cast<int>(std::lround(geometry::rad_to_deg(command.rot_vel_rad_s))), {}});
   }
   // Runs the controller until its activity ends or `max_cycles` pass; the number of cycles.
   std::uint64_t run(robot::Controller& controller, std::uint64_t max_cycles) {

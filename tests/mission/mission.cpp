@@ -1,3 +1,4 @@
+#include "geometry/geometry.hpp"
 #include "mission.hpp"
 
 #include <doctest/doctest.h>
@@ -38,13 +39,13 @@ std::optional<bool> truth_of(const sim::World& world, std::string_view propositi
   return std::nullopt;
 }
 
-sim::Pose2 start_of(const Mission& mission, const map::Map& map) {
+geometry::Pose start_of(const Mission& mission, const map::Map& map) {
   if (mission.start) return *mission.start;
-  const behaviors::Pose home = robot::home_pose(map);
+  const geometry::Pose home = robot::home_pose(map);
   return {home.x_mm, home.y_mm, home.th_rad};
 }
 
-bool well_inside(const map::Room& room, const sim::Pose2& pose) {
+bool well_inside(const map::Room& room, const geometry::Pose& pose) {
   constexpr double clear_mm = 300;
   return pose.x_mm > room.min.x + clear_mm && pose.x_mm < room.max.x - clear_mm && pose.y_mm > room.min.y + clear_mm &&
          pose.y_mm < room.max.y - clear_mm;
@@ -89,7 +90,7 @@ activity::RunResult predict(const Mission& mission) {
 
 MissionRun fly(const Mission& mission) {
   const map::Map map = map::load_map(mission.map_path);
-  const sim::Pose2 start = start_of(mission, map);
+  const geometry::Pose start = start_of(mission, map);
   sim::SimulationOptions options;
   options.seed = mission.seed;
   options.start = start;
@@ -111,9 +112,9 @@ MissionRun fly(const Mission& mission) {
   REQUIRE(link.connect_and_wait(std::chrono::seconds(5)) == pioneer::LinkStatus::connected);
   REQUIRE(link.params());
 
-  robot::Controller controller(map, *link.params(), {start.x_mm, start.y_mm, start.th_rad});
+  robot::Controller controller(map, *link.params(), start);
   robot::RunLimits limits;
-  limits.max_cycles = static_cast<std::uint64_t>(mission.max_robot_s * 10);
+  limits.max_cycles = geometry::seconds_to_cycles(mission.max_robot_s);
   // Three times what the robot time needs at this speed, and never less than a minute (ASan, a loaded machine).
   limits.max_wall = std::chrono::seconds(60 + static_cast<int>(3 * mission.max_robot_s / speed));
   MissionRun run;

@@ -41,7 +41,7 @@ struct Mission {
   std::string name{};  // the picture: <build>/tests/mission/<name>.svg
   std::function<activity::Activity()> activity{};
   MissionWorld world{};
-  std::optional<sim::Pose2> start{};  // the map's RobotHome when not given
+  std::optional<geometry::Pose> start{};  // the map's RobotHome when not given
   MissionTruth truth{};
   std::string map_path = TINO_SOURCE_DIR "/kb/office.map";
   double speed = 20;              // simulated seconds per wall second
@@ -52,7 +52,7 @@ struct Mission {
 struct MissionRun {
   robot::RunReport report;
   std::vector<activity::TraceEntry> trace;
-  sim::Pose2 end;     // the simulator's truth
+  geometry::Pose end;     // the simulator's truth
   double robot_s = 0;  // the simulator's time from the activity's start to its end
   double wall_s = 0;
   std::vector<std::string> rooms_in_order;  // from the recorder's truth, one entry per visit

@@ -7,6 +7,7 @@
 
 #include "activity/activity.hpp"
 #include "behaviors/artifacts.hpp"
+#include "geometry/geometry.hpp"
 #include "lockstep.hpp"
 #include "office_activities.hpp"
 
@@ -25,12 +26,12 @@ struct Mission {
   std::vector<std::string> started;
   std::vector<std::string> ended;  // describe() of each entry with its reason
   std::uint64_t cycles = 0;
-  sim::Pose2 truth;
+  geometry::Pose truth;
   bool stalled = false;  // the simulator refused a step into a wall at some point
 };
 
 Mission run_lockstep(sim::Scenario scenario, activity::Activity activity, std::uint64_t max_cycles = 3000,
-                     std::optional<sim::Pose2> start = std::nullopt, std::uint64_t seed = 7) {
+                     std::optional<geometry::Pose> start = std::nullopt, std::uint64_t seed = 7) {
   auto simulation = test::office_simulation(office_map(), std::move(scenario), "pion1m", seed, start);
   test::LockStep lockstep(simulation);
   Mission mission;
@@ -38,7 +39,7 @@ Mission run_lockstep(sim::Scenario scenario, activity::Activity activity, std::u
   hooks.ended = [&](const activity::TraceEntry& entry, const std::string& why) {
     mission.ended.push_back(fmt::format("{}{} @{}", describe(entry), why.empty() ? "" : " - " + why, entry.ended));
   };
-  behaviors::Pose home = robot::home_pose(office_map());
+  geometry::Pose home = robot::home_pose(office_map());
   if (start) home = {start->x_mm, start->y_mm, start->th_rad};
   robot::Controller controller(office_map(), simulation.params(), home, hooks);
   controller.start(std::move(activity));
@@ -51,7 +52,7 @@ Mission run_lockstep(sim::Scenario scenario, activity::Activity activity, std::u
   return mission;
 }
 
-bool inside(const map::Room& room, const sim::Pose2& pose, double margin) {
+bool inside(const map::Room& room, const geometry::Pose& pose, double margin) {
   return pose.x_mm > room.min.x + margin && pose.x_mm < room.max.x - margin && pose.y_mm > room.min.y + margin &&
          pose.y_mm < room.max.y - margin;
 }
@@ -80,7 +81,7 @@ TEST_CASE("lock-step: the office plan reaches Room12 in each world where a door 
     CHECK(mission.outcome == Outcome::succeeded);
     CHECK(mission.started == world.branch);
     CHECK(inside(room12, mission.truth, 300));
-    MESSAGE(fmt::format("{} cycles ({:.1f} s robot time), ends at ({:.0f}, {:.0f})", mission.cycles, mission.cycles * 0.1,
+    MESSAGE(fmt::format("{} cycles ({:.1f} s robot time), ends at ({:.0f}, {:.0f})", mission.cycles, geometry::cycles_to_seconds(mission.cycles),
                         mission.truth.x_mm, mission.truth.y_mm));
   }
 }
@@ -171,7 +172,7 @@ TEST_CASE("lock-step: EnterDoor fails on a closed door, in front of it, without 
 }
 
 TEST_CASE("lock-step: ExitDoor out of Room12, along Corridor1, EnterDoor into Room11") {
-  const auto mission = run_lockstep({}, room12_to_room11(), 3000, sim::Pose2{12450, 5000, std::numbers::pi / 2});
+  const auto mission = run_lockstep({}, room12_to_room11(), 3000, geometry::Pose{12450, 5000, std::numbers::pi / 2});
   for (const auto& line : mission.ended) MESSAGE(line);
   CHECK(mission.outcome == Outcome::succeeded);
   CHECK(inside(*office_map().find_room("Room11"), mission.truth, 300));

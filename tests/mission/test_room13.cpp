@@ -18,7 +18,7 @@ test::Mission room13(std::string name, std::map<std::string, bool> doors, test::
   return {.name = std::move(name),
           .activity = generated::office::COND_PLAN_FOR_Room13,
           .world = {.doors = std::move(doors)},
-          .start = sim::Pose2{12500, 4500, std::numbers::pi / 2},  // Room12's centre
+          .start = geometry::Pose{12500, 4500, std::numbers::pi / 2},  // Room12's centre
           .truth = std::move(truth)};
 }
 

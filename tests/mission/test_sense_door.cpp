@@ -28,13 +28,13 @@ const map::Map& office_map() {
 
 struct Start {
   std::string where;  // for the test's messages
-  sim::Pose2 pose;
+  geometry::Pose pose;
 };
 
 double heading_of(map::Point from, map::Point to) { return std::atan2(to.y - from.y, to.x - from.x); }
 
 // 600 mm in from both walls, facing the room's centre.
-sim::Pose2 far_corner(const map::Room& room, map::Point gap) {
+geometry::Pose far_corner(const map::Room& room, map::Point gap) {
   const double x = std::abs(room.min.x - gap.x) > std::abs(room.max.x - gap.x) ? room.min.x + 600 : room.max.x - 600;
   const double y = std::abs(room.min.y - gap.y) > std::abs(room.max.y - gap.y) ? room.min.y + 600 : room.max.y - 600;
   return {x, y, heading_of({x, y}, {(room.min.x + room.max.x) / 2, (room.min.y + room.max.y) / 2})};
@@ -75,7 +75,7 @@ struct Sensed {
   bool stalled = false;
 };
 
-Sensed sense(const map::Door& door, bool truth, const sim::Pose2& start, std::uint64_t seed) {
+Sensed sense(const map::Door& door, bool truth, const geometry::Pose& start, std::uint64_t seed) {
   sim::Scenario scenario;
   scenario.doors = {{door.name, truth}};
   auto simulation = test::office_simulation(office_map(), scenario, "pion1m", seed, start);
@@ -84,7 +84,7 @@ Sensed sense(const map::Door& door, bool truth, const sim::Pose2& start, std::ui
   sensed.open = !truth;
   executor::ExecutorHooks hooks;
   hooks.ended = [&](const activity::TraceEntry&, const std::string& why) { sensed.why = why; };
-  robot::Controller controller(office_map(), simulation.params(), {start.x_mm, start.y_mm, start.th_rad}, hooks);
+  robot::Controller controller(office_map(), simulation.params(), start, hooks);
   const activity::Action action{"SenseOpen" + door.name, {"SenseDoor", {door.name}}, 1};
   controller.start(sense_door(action, "Open" + door.name, sensed.open));
   sensed.cycles = lockstep.run(controller, 600);

@@ -18,7 +18,7 @@ using Rooms = std::vector<std::string>;
 
 // A metre into Room10 through Door2, facing into it: where PATROL starts
 // (its first plan is Room11 from Room10) and where each round ends.
-constexpr sim::Pose2 kInRoom10{8950, 10000, std::numbers::pi / 2};
+constexpr geometry::Pose kInRoom10{8950, 10000, std::numbers::pi / 2};
 
 }  // namespace
 

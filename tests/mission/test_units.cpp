@@ -10,13 +10,14 @@
 #include "behaviors/artifacts.hpp"
 #include "behaviors/fuzzy_blender.hpp"
 #include "behaviors/lps.hpp"
+#include "geometry/geometry.hpp"
 
 using namespace tino;
 using namespace tino::behaviors;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 const map::Map& office() {
   static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
@@ -41,7 +42,7 @@ pioneer::RobotState state_with(const pioneer::RobotParams& params, std::map<std:
 
 struct Bench {
   pioneer::RobotParams params = *pioneer::find_robot_params("pion1m");
-  Lps lps{office(), params, Pose{10000, 8000, 0}};  // in Corridor1, facing east
+  Lps lps{office(), params, geometry::Pose{10000, 8000, 0}};  // in Corridor1, facing east
   FuzzyBlender blender;
   std::uint64_t sip = 1;
 
@@ -82,7 +83,7 @@ TEST_CASE("artifacts: approach points, junctions and door passages of the office
 
 TEST_CASE("lps: odometry composed with the start pose, artifacts in the robot frame, sonar clearances") {
   const auto params = *pioneer::find_robot_params("pion1m");
-  Lps lps(office(), params, Pose{15000, 8000, std::numbers::pi});  // RobotHome, facing west
+  Lps lps(office(), params, geometry::Pose{15000, 8000, std::numbers::pi});  // RobotHome, facing west
   auto state = state_with(params, {{3, 900}, {0, 700}});
   state.x_mm = 1000;  // one metre forward by odometry
   lps.update(state);
@@ -92,24 +93,24 @@ TEST_CASE("lps: odometry composed with the start pose, artifacts in the robot fr
   CHECK(door4.x == doctest::Approx(1550));
   CHECK(door4.y == doctest::Approx(1000));
   CHECK(lps.to_map(door4).x == doctest::Approx(12450));
-  CHECK(lps.clearance(-20 * kDeg, 20 * kDeg) == doctest::Approx(900 + 130));  // sonar 3 sits 130 mm ahead
-  CHECK(lps.clearance(80 * kDeg, 100 * kDeg) == doctest::Approx(std::hypot(100, 100 + 700)));
-  const auto* left = lps.sonar_toward(88 * kDeg, 12 * kDeg);
+  CHECK(lps.clearance(-deg_to_rad(20), deg_to_rad(20)) == doctest::Approx(900 + 130));  // sonar 3 sits 130 mm ahead
+  CHECK(lps.clearance(deg_to_rad(80), deg_to_rad(100)) == doctest::Approx(std::hypot(100, 100 + 700)));
+  const auto* left = lps.sonar_toward(deg_to_rad(88), deg_to_rad(12));
   REQUIRE(left);
-  CHECK(left->heading_rad == doctest::Approx(90 * kDeg));
-  CHECK(lps.sonar_toward(60 * kDeg, 12 * kDeg) == nullptr);
+  CHECK(left->heading_rad == doctest::Approx(deg_to_rad(90)));
+  CHECK(lps.sonar_toward(deg_to_rad(60), deg_to_rad(12)) == nullptr);
 }
 
 TEST_CASE("fuzzy blender: fast and straight to a far goal, turn on the spot for one behind, stop when nothing is asked") {
   Bench bench;
   auto ahead = bench.drive_to({14000, 8000});
   CHECK(ahead.vel_mm_s > 280);
-  CHECK(std::abs(ahead.rot_vel_rad_s) < 1 * kDeg);
+  CHECK(std::abs(ahead.rot_vel_rad_s) < deg_to_rad(1));
   auto left = bench.drive_to({10000, 10000});  // 90 degrees to the left
-  CHECK(left.rot_vel_rad_s > 30 * kDeg);
+  CHECK(left.rot_vel_rad_s > deg_to_rad(30));
   CHECK(std::abs(left.vel_mm_s) < 20);
   auto behind_right = bench.drive_to({8000, 7000});
-  CHECK(behind_right.rot_vel_rad_s < -30 * kDeg);
+  CHECK(behind_right.rot_vel_rad_s < -deg_to_rad(30));
   auto slight_right = bench.drive_to({12000, 7700});
   CHECK(slight_right.rot_vel_rad_s < 0);
   CHECK(slight_right.vel_mm_s > 60);
@@ -130,13 +131,13 @@ TEST_CASE("fuzzy blender: context-dependent blending - an obstacle ahead silence
   auto blocked = bench.drive_to({14000, 8000}, {{2, 320}, {3, 300}, {4, 320}, {6, 400}});
   CHECK(bench.blender.last_inputs().front_mm < 450);
   CHECK(std::abs(blocked.vel_mm_s) < 20);
-  CHECK(blocked.rot_vel_rad_s > 20 * kDeg);
+  CHECK(blocked.rot_vel_rad_s > deg_to_rad(20));
   // The mirror image turns the other way.
   auto mirrored = bench.drive_to({14000, 8000}, {{2, 320}, {3, 300}, {4, 320}, {0, 400}});
-  CHECK(mirrored.rot_vel_rad_s < -20 * kDeg);
+  CHECK(mirrored.rot_vel_rad_s < -deg_to_rad(20));
   // A wall close on the front left (sonar 1) pushes the heading right while going on.
   auto wall_left = bench.drive_to({14000, 8000}, {{1, 300}});
-  CHECK(wall_left.rot_vel_rad_s < -5 * kDeg);
+  CHECK(wall_left.rot_vel_rad_s < -deg_to_rad(5));
   CHECK(wall_left.vel_mm_s > 100);
   // Without the avoidance behavior's context, nothing stops the goal seeking but its own "front is not close".
   bench.see({{6, 400}});
@@ -151,11 +152,11 @@ TEST_CASE("fuzzy blender: facing turns on the spot and holds still once facing")
   bench.blender.begin_cycle();
   bench.blender.want_face({10000, 6000});  // to the right
   auto turn = bench.blender.evaluate(bench.lps);
-  CHECK(turn.rot_vel_rad_s < -30 * kDeg);
+  CHECK(turn.rot_vel_rad_s < -deg_to_rad(30));
   CHECK(std::abs(turn.vel_mm_s) < 1);
   bench.blender.begin_cycle();
   bench.blender.want_face({12000, 8000});  // straight ahead
   auto hold = bench.blender.evaluate(bench.lps);
-  CHECK(std::abs(hold.rot_vel_rad_s) < 1 * kDeg);
+  CHECK(std::abs(hold.rot_vel_rad_s) < deg_to_rad(1));
   CHECK(std::abs(hold.vel_mm_s) < 1);
 }

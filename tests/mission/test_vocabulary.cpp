@@ -11,6 +11,7 @@
 
 #include "behaviors/register_behaviors.hpp"
 #include "behaviors/standard_vocabulary.hpp"
+#include "geometry/geometry.hpp"
 
 using namespace tino;
 using namespace tino::behaviors;
@@ -38,7 +39,7 @@ std::string refusal(const Vocabulary& vocabulary, const activity::BehaviorReques
 }
 
 struct Robot {
-  Lps lps{office(), *pioneer::find_robot_params("pion1m"), Pose{15000, 8000, std::numbers::pi}};
+  Lps lps{office(), *pioneer::find_robot_params("pion1m"), geometry::Pose{15000, 8000, std::numbers::pi}};
   FuzzyBlender blender;
   GripperChannel gripper;
 };

@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "geometry/geometry.hpp"
 #include "support/files.hpp"
 #include "map/map.hpp"
 #include "sim/sim_server.hpp"
@@ -138,7 +139,7 @@ TEST_CASE("package: examples/lab built against the installed Tino reaches its go
       // Dock's own doing: at the bench (the Lab's centre), facing east, within
       // its tolerances (120 mm, 6 degrees) and the odometry's drift.
       CHECK(std::hypot(truth.x_mm - 9000, truth.y_mm - 3000) < 400);
-      CHECK(std::abs(std::remainder(truth.th_rad, 2 * std::numbers::pi)) < 15 * std::numbers::pi / 180);
+      CHECK(std::abs(std::remainder(truth.th_rad, 2 * std::numbers::pi)) < geometry::deg_to_rad(15));
     } else {
       CHECK(r.code == 1);
       CHECK(r.output.find("COND_PLAN_FOR_Docked failed") != std::string::npos);

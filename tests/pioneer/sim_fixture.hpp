@@ -8,6 +8,7 @@
 #include <numbers>
 #include <thread>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "pioneer/link.hpp"
 #include "sim/sim_server.hpp"
@@ -19,7 +20,7 @@ struct SimSetup {
   double speed = 10;
   bool pty = false;
   bool tcp = true;
-  sim::Pose2 start{11800, 3800, 0};  // Room12 of kb/office.map, room for a 1 m square
+  geometry::Pose start{11800, 3800, 0};  // Room12 of kb/office.map, room for a 1 m square
   bool exact_sonar = false;          // no noise, no specular misses
   sim::Scenario scenario;
 };
@@ -73,6 +74,6 @@ inline bool wait_sips(const pioneer::Link& link, std::uint64_t n) {
   return true;
 }
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 }  // namespace tino::test

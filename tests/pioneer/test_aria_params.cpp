@@ -11,6 +11,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "pioneer/robot_params.hpp"
 #include "pioneer/robot_state.hpp"
@@ -74,7 +75,7 @@ TEST_CASE("a commanded turn rate reads the same in ARIA's decoding, the link's a
     CAPTURE(aria.subclass);
     const auto params = *pioneer::find_robot_params(aria.subclass);
     sim::SimulationOptions options;
-    options.start = sim::Pose2{12500, 4500, 0};  // the middle of Room12: room to turn
+    options.start = geometry::Pose{12500, 4500, 0};  // the middle of Room12: room to turn
     sim::Simulation simulation(sim::World(world_map), params, {}, options);
     simulation.command({static_cast<std::uint8_t>(pioneer::Command::rvel), 40, {}});
     for (int i = 0; i < 20; ++i) simulation.advance_cycle();  // up to speed
@@ -82,14 +83,14 @@ TEST_CASE("a commanded turn rate reads the same in ARIA's decoding, the link's a
     const double left = sip.left_vel * aria.vel_conv, right = sip.right_vel * aria.vel_conv;
     // ARIA uses the tail's rotational velocity when the SIP carries it, the
     // wheels otherwise: check the wheels in both cases, they must agree.
-    const double aria_deg_s = (right - left) / 2 * aria.diff_conv * 180 / std::numbers::pi;
+    const double aria_deg_s = (right - left) / 2 * geometry::rad_to_deg(aria.diff_conv);
     CHECK(aria_deg_s == doctest::Approx(40).epsilon(0.02));
-    CHECK(simulation.truth().rot_vel_rad_s * 180 / std::numbers::pi == doctest::Approx(40).epsilon(0.001));
+    CHECK(geometry::rad_to_deg(simulation.truth().rot_vel_rad_s) == doctest::Approx(40).epsilon(0.001));
     if (sip.tail.rot_vel_x10) CHECK(*sip.tail.rot_vel_x10 == 400);
     pioneer::SipInterpreter interpreter(params);
     pioneer::RobotState state;
     std::string why;
     REQUIRE(interpreter.apply(sip, state, why));
-    CHECK(state.rot_vel_rad_s * 180 / std::numbers::pi == doctest::Approx(40).epsilon(0.02));
+    CHECK(geometry::rad_to_deg(state.rot_vel_rad_s) == doctest::Approx(40).epsilon(0.02));
   }
 }

@@ -29,7 +29,7 @@ void drive_square(pioneer::Link& link) {
     REQUIRE(wait_sips(link, 40));
     link.set_velocity(0);
     REQUIRE(wait_sips(link, 10));
-    link.set_rot_velocity(45 * kDeg);
+    link.set_rot_velocity(deg_to_rad(45));
     REQUIRE(wait_sips(link, 20));
     link.set_rot_velocity(0);
     REQUIRE(wait_sips(link, 10));
@@ -211,7 +211,7 @@ TEST_CASE("fault injection: corrupted, dropped, duplicated and truncated bytes b
   REQUIRE(link.connect_and_wait(std::chrono::seconds(8)) == LinkStatus::connected);
   // A circle of radius ~430 mm stays inside Room12.
   link.set_velocity(150);
-  link.set_rot_velocity(20 * kDeg);
+  link.set_rot_velocity(deg_to_rad(20));
   REQUIRE(wait_sips(link, 300));
   link.stop();
   REQUIRE(wait_sips(link, 20));

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "pioneer/command.hpp"
 #include "pioneer/gripper.hpp"
 #include "sim_fixture.hpp"
@@ -18,7 +19,7 @@ using pioneer::LinkStatus;
 namespace {
 
 struct LoggedSim {
-  explicit LoggedSim(sim::Scenario scenario = {}, sim::Pose2 start = {11800, 3800, 0}) {
+  explicit LoggedSim(sim::Scenario scenario = {}, geometry::Pose start = {11800, 3800, 0}) {
     sim::SimulationOptions options;
     options.start = start;
     sim::ServerOptions server;
@@ -76,7 +77,7 @@ TEST_CASE("a second client waits while the robot is busy, and gets it when the f
 TEST_CASE("the link decodes the photocell and the gripper, and a GRIPPER command picks the package up") {
   sim::Scenario scenario;
   scenario.lights = {{"Room10", true}};
-  LoggedSim s(scenario, {9250, 10500, 90 * std::numbers::pi / 180});  // Room10, facing its lamp and Package1
+  LoggedSim s(scenario, {9250, 10500, geometry::deg_to_rad(90)});  // Room10, facing its lamp and Package1
   pioneer::Link link(link_options(tcp_uri(*s.sim)));
   REQUIRE(link.connect_and_wait(std::chrono::seconds(5)) == LinkStatus::connected);
   REQUIRE(wait_sips(link, 2));

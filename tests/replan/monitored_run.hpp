@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "geometry/geometry.hpp"
 #include "../mission/lockstep.hpp"
 #include "replan/replanner.hpp"
 
@@ -36,8 +37,8 @@ struct MonitoredRun {
   std::string stop_reason;
   int replans = 0;
   std::uint64_t cycles = 0;
-  sim::Pose2 truth;
-  behaviors::Pose localised;
+  geometry::Pose truth;
+  geometry::Pose localised;
 
   bool printed(const std::string& text) const {
     for (const auto& line : lines)
@@ -52,7 +53,7 @@ struct RunSetup {
   const char* knowledge = nullptr;
   std::string activity;
   sim::Scenario scenario;
-  std::optional<sim::Pose2> start;  // the map's RobotHome when empty
+  std::optional<geometry::Pose> start;  // the map's RobotHome when empty
   std::uint64_t max_cycles = 3000;
   // Called before each cycle with its number: a test may move the robot.
   std::function<void(std::uint64_t cycle, sim::Simulation&)> before_cycle;
@@ -72,13 +73,13 @@ inline MonitoredRun run_monitored(RunSetup setup) {
   executor::ExecutorHooks hooks;
   hooks.ended = [&](const activity::TraceEntry& entry, const std::string& why) {
     replanner.behavior_ended(why);
-    run.lines.push_back(fmt::format("{:6.1f} s  end   {}{}", entry.ended * 0.1, describe(entry), why.empty() ? "" : ": " + why));
+    run.lines.push_back(fmt::format("{:6.1f} s  end   {}{}", geometry::cycles_to_seconds(entry.ended), describe(entry), why.empty() ? "" : ": " + why));
     if (entry.proposition && entry.outcome == activity::Outcome::succeeded) {
       const std::string door = entry.behavior.artifacts.at(0);
       run.sensed.push_back({*entry.proposition, entry.sensed, simulation.world().door_open(door)});
     }
   };
-  behaviors::Pose home = robot::home_pose(*setup.map);
+  geometry::Pose home = robot::home_pose(*setup.map);
   if (setup.start) home = {setup.start->x_mm, setup.start->y_mm, setup.start->th_rad};
   robot::Controller controller(*setup.map, simulation.params(), home, hooks);
   controller.on_localised = [&](const behaviors::Lps& lps) {
@@ -102,7 +103,7 @@ inline MonitoredRun run_monitored(RunSetup setup) {
   return run;
 }
 
-inline bool inside(const map::Room& room, const sim::Pose2& pose, double margin) {
+inline bool inside(const map::Room& room, const geometry::Pose& pose, double margin) {
   return pose.x_mm > room.min.x + margin && pose.x_mm < room.max.x - margin && pose.y_mm > room.min.y + margin &&
          pose.y_mm < room.max.y - margin;
 }

@@ -12,6 +12,7 @@
 
 #include <time.h>
 
+#include "geometry/geometry.hpp"
 #include "monitored_run.hpp"
 
 namespace tino::generated::office { const char* knowledge(); }
@@ -59,7 +60,7 @@ Disturbed run_disturbed(std::uint64_t jump_cycle, double dx, double dy, int dth_
     const auto& now = simulation.truth().pose;
     simulation.set_true_pose({static_cast<std::int32_t>(std::lround(now.x_mm + dx)),
                               static_cast<std::int32_t>(std::lround(now.y_mm + dy)),
-                              static_cast<std::int32_t>(std::lround(now.th_rad * 180 / M_PI)) + dth_deg});
+                              static_cast<std::int32_t>(std::lround(geometry::rad_to_deg(now.th_rad))) + dth_deg});
   };
   setup.after_cycle = [&](std::uint64_t cycle, const sim::Simulation& simulation, const robot::Controller& controller) {
     const double spent_us = cpu_us() - cycle_start_us;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "monitored_run.hpp"
 
@@ -64,7 +65,7 @@ namespace {
 test::RunSetup lab_setup() {
   test::RunSetup setup{&lab_map(), tino::generated::lab_loop::knowledge(), "COND_PLAN_FOR_Lab"};
   setup.scenario.doors = {{"LabFront", true}, {"LabBack", true}};
-  setup.start = sim::Pose2{11500, 6000, M_PI};
+  setup.start = geometry::Pose{11500, 6000, std::numbers::pi};
   // Wall to wall across the Hall (5000-7000) between the robot and LabFront.
   setup.scenario.obstacles = {{{9800, 5000}, {10200, 7000}}};
   return setup;

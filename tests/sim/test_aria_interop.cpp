@@ -10,11 +10,12 @@
 #include <string>
 #include <vector>
 
+#include "framed_bytes.hpp"
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "pioneer/command.hpp"
 #include "pioneer/gripper.hpp"
 #include "pioneer/simulator_packets.hpp"
-#include "framed_bytes.hpp"
 #include "sim/protocol_session.hpp"
 
 using namespace tino;
@@ -34,7 +35,7 @@ struct OpenServer {
     server.receive(bytes_of({pioneer::make_sync(0), pioneer::make_sync(1), pioneer::make_sync(2),
                              pioneer::make_command(Command::open, 1)}));
   }
-  static SimulationOptions starting_at(Pose2 pose) {
+  static SimulationOptions starting_at(geometry::Pose pose) {
     SimulationOptions o;
     o.start = pose;
     o.robot_name = "robbie";
@@ -106,7 +107,7 @@ TEST_CASE("SIM_SET_POSE as ArSimUtil sends it moves the robot, not its odometry,
   const auto& truth = s.simulation.truth().pose;
   CHECK(truth.x_mm == 1000);
   CHECK(truth.y_mm == 2000);
-  CHECK(truth.th_rad * 180 / std::numbers::pi == doctest::Approx(-90));
+  CHECK(geometry::rad_to_deg(truth.th_rad) == doctest::Approx(-90));
   CHECK(s.simulation.odometry().x_mm == odometry_before.x_mm);
   CHECK(pioneer::make_sim_set_pose({1000, 2000, -90}).payload == aria_bytes);
   s.send({pioneer::make_command(Command::sim_set_pose, 5), pioneer::Packet{224, {0x00, 1, 2}}});

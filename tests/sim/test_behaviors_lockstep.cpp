@@ -14,6 +14,7 @@
 
 #include "activity/activity.hpp"
 #include "behaviors/standard_vocabulary.hpp"
+#include "geometry/geometry.hpp"
 #include "mail_activities.hpp"
 #include "mission/lockstep.hpp"
 #include "surveillance_activities.hpp"
@@ -23,7 +24,7 @@ using activity::Outcome;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 const map::Map& office_map() {
   static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
@@ -46,7 +47,7 @@ Run run(sim::Simulation& simulation, activity::Activity activity, std::uint64_t 
     result.ended.push_back(fmt::format("{}{}", describe(entry), why.empty() ? "" : " - " + why));
   };
   const auto start = simulation.truth().pose;
-  robot::Controller controller(office_map(), simulation.params(), {start.x_mm, start.y_mm, start.th_rad}, hooks);
+  robot::Controller controller(office_map(), simulation.params(), start, hooks);
   controller.start(std::move(activity));
   // LockStep::run's loop, timing the controller's own work per cycle.
   double busy_us = 0;
@@ -89,7 +90,7 @@ activity::Activity gripper(std::vector<std::string> names) {
   }
 }
 
-sim::Simulation simulation_at(sim::Pose2 start, sim::Scenario scenario = {}) {
+sim::Simulation simulation_at(geometry::Pose start, sim::Scenario scenario = {}) {
   return test::office_simulation(office_map(), std::move(scenario), "pion1m", 7, start);
 }
 
@@ -98,18 +99,18 @@ sim::Simulation simulation_at(sim::Pose2 start, sim::Scenario scenario = {}) {
 TEST_CASE("DetectLight turns on the spot until its photocell sees the lit lamp") {
   sim::Scenario scenario;
   scenario.lights = {{"Room12", true}};
-  auto simulation = simulation_at({11000, 4500, 180 * kDeg}, scenario);  // the lamp behind the robot
+  auto simulation = simulation_at({11000, 4500, deg_to_rad(180)}, scenario);  // the lamp behind the robot
   bool on = false;
   const auto r = run(simulation, detect_light("Room12", on));
   CHECK(r.outcome == Outcome::succeeded);
   CHECK(on == simulation.world().light_on("Room12"));
-  CHECK(r.turned_rad > 60 * kDeg);   // it had to turn to face the lamp
-  CHECK(r.turned_rad < 300 * kDeg);  // and stopped once it saw it
+  CHECK(r.turned_rad > deg_to_rad(60));   // it had to turn to face the lamp
+  CHECK(r.turned_rad < deg_to_rad(300));  // and stopped once it saw it
   CHECK(r.cycles < 150);
 }
 
 TEST_CASE("DetectLight in a dark room turns a full revolution and senses the light off") {
-  auto simulation = simulation_at({11000, 4500, 180 * kDeg});
+  auto simulation = simulation_at({11000, 4500, deg_to_rad(180)});
   bool on = true;
   const auto r = run(simulation, detect_light("Room12", on));
   CHECK(r.outcome == Outcome::succeeded);
@@ -134,7 +135,7 @@ TEST_CASE("DetectLight outside its room fails with the reason") {
 }
 
 TEST_CASE("PickUp takes the package of the robot's room and PutDown leaves it where the robot stands") {
-  auto simulation = simulation_at({9250, 11000, 90 * kDeg});  // Room10, with Package1
+  auto simulation = simulation_at({9250, 11000, deg_to_rad(90)});  // Room10, with Package1
   auto r = run(simulation, gripper({"PickUp"}));
   CHECK(r.outcome == Outcome::succeeded);
   CHECK(simulation.world().package_place("Package1") == "held");

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "pioneer/gripper.hpp"
 #include "sim/recorder.hpp"
@@ -18,21 +19,21 @@ using pioneer::GripperCommand;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 const map::Map& office_map() {
   static const map::Map map = map::load_map(TINO_SOURCE_DIR "/kb/office.map");
   return map;
 }
 
-Simulation at(Pose2 pose, Scenario scenario = {}) {
+Simulation at(geometry::Pose pose, Scenario scenario = {}) {
   SimulationOptions o;
   o.start = pose;
   return Simulation(World(office_map()), *pioneer::find_robot_params("pion1m"), std::move(scenario), o);
 }
 
 void run(Simulation& s, double seconds) {
-  for (int i = 0; i < std::lround(seconds / Simulation::kCycleS); ++i) s.advance_cycle();
+  for (int i = 0; i < std::lround(seconds / geometry::kCycleS); ++i) s.advance_cycle();
 }
 
 void grip(Simulation& s, GripperCommand c) {
@@ -107,12 +108,12 @@ TEST_CASE("the photocell sees a lit lamp of its own room when facing it, and the
   scenario.light_changes = {{2, {"Room12", false}}, {4, {"Room13", true}}};
   // Room12's lamp is at its centre (12500, 4500): stand west of it.
   auto facing = at({11000, 4500, 0}, scenario);
-  auto away = at({11000, 4500, 180 * kDeg}, scenario);
+  auto away = at({11000, 4500, deg_to_rad(180)}, scenario);
   facing.advance_cycle();
   away.advance_cycle();
   CHECK(*facing.sip().tail.analog > 200);
   CHECK(*away.sip().tail.analog < 40);
-  auto sideways = at({11000, 4500, 60 * kDeg}, scenario);
+  auto sideways = at({11000, 4500, deg_to_rad(60)}, scenario);
   sideways.advance_cycle();
   const int side = *sideways.sip().tail.analog;
   CHECK(side > 100);  // cos 60 deg of the lamp's light
@@ -123,13 +124,13 @@ TEST_CASE("the photocell sees a lit lamp of its own room when facing it, and the
   run(facing, 2);
   CHECK(facing.world().light_on("Room13"));
   // A lamp lights its own room only: from the corridor the cell sees nothing.
-  auto corridor = at({12450, 8000, -90 * kDeg}, scenario);
+  auto corridor = at({12450, 8000, -deg_to_rad(90)}, scenario);
   corridor.advance_cycle();
   CHECK(*corridor.sip().tail.analog < 40);
 }
 
 TEST_CASE("the gripper picks the package up in its room and puts it down where the robot stands") {
-  auto s = at({9250, 11000, 90 * kDeg});  // in Room10, with Package1
+  auto s = at({9250, 11000, deg_to_rad(90)});  // in Room10, with Package1
   s.advance_cycle();
   auto sw = switches(s);
   CHECK_FALSE(sw.paddles_open);  // stored at power-on: paddles closed, lift up

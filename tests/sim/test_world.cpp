@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "sim/simulation.hpp"
 
@@ -11,20 +12,20 @@ using namespace tino;
 using namespace tino::sim;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 World office() { return World(map::load_map(TINO_SOURCE_DIR "/kb/office.map")); }
 
 pioneer::DecodedCommand cmd(pioneer::Command c, int arg) { return {static_cast<std::uint8_t>(c), arg, {}}; }
 
-SimulationOptions starting_at(Pose2 pose) {
+SimulationOptions starting_at(geometry::Pose pose) {
   SimulationOptions o;
   o.start = pose;
   return o;
 }
 
 void run(Simulation& s, double seconds) {
-  for (int i = 0; i < std::lround(seconds / Simulation::kCycleS); ++i) s.advance_cycle();
+  for (int i = 0; i < std::lround(seconds / geometry::kCycleS); ++i) s.advance_cycle();
 }
 }  // namespace
 
@@ -35,10 +36,10 @@ TEST_CASE("ray casting meets the nearest wall with its incidence") {
   REQUIRE(hit);
   CHECK(hit->distance_mm == doctest::Approx(2500));
   CHECK(hit->incidence_rad == doctest::Approx(0).epsilon(1e-9));
-  const auto slanted = w.cast_ray({12500, 4500}, 30 * kDeg, 5000);
+  const auto slanted = w.cast_ray({12500, 4500}, deg_to_rad(30), 5000);
   REQUIRE(slanted);
-  CHECK(slanted->distance_mm == doctest::Approx(2500 / std::cos(30 * kDeg)));
-  CHECK(slanted->incidence_rad == doctest::Approx(30 * kDeg));
+  CHECK(slanted->distance_mm == doctest::Approx(2500 / std::cos(deg_to_rad(30))));
+  CHECK(slanted->incidence_rad == doctest::Approx(deg_to_rad(30)));
   CHECK_FALSE(w.cast_ray({12500, 4500}, 0, 1000));  // out of range
   CHECK(w.clearance({11000, 2500}) == doctest::Approx(500));
   CHECK(w.clearance({12450, 2500}) == doctest::Approx(std::hypot(450, 500)));  // Door8's gap
@@ -52,7 +53,7 @@ TEST_CASE("sonar facing a wall reads its distance within the noise") {
   // Sonar 3 of a Pioneer 1 looks straight ahead from 130 mm in front of the centre.
   for (double d : {300.0, 1000.0, 2000.0, 3000.0}) {
     CAPTURE(d);
-    const Pose2 robot{15000 - 130 - d, 4500, 0};
+    const geometry::Pose robot{15000 - 130 - d, 4500, 0};
     double sum = 0;
     const int n = 40;
     for (int i = 0; i < n; ++i) {
@@ -70,7 +71,7 @@ TEST_CASE("sonar misses a wall at steep incidence (specular reflection), and a s
   const auto w = office();
   const auto readings = [&](double incidence_deg, std::uint64_t seed) {
     SonarModel sonar(params, {}, seed);
-    const Pose2 robot{8000, 8000, (90 - incidence_deg) * kDeg};
+    const geometry::Pose robot{8000, 8000, deg_to_rad(90 - incidence_deg)};
     std::vector<double> out;
     for (int i = 0; i < 50; ++i) out.push_back(sonar.read(w, robot)[3]);
     return out;
@@ -78,7 +79,7 @@ TEST_CASE("sonar misses a wall at steep incidence (specular reflection), and a s
   const auto misses = [&](double incidence_deg, std::uint64_t seed) {
     SonarModel sonar(params, {}, seed);
     // In Corridor1, 1 m below its north wall, looking at it `incidence_deg` off its normal.
-    const Pose2 robot{8000, 8000, (90 - incidence_deg) * kDeg};
+    const geometry::Pose robot{8000, 8000, deg_to_rad(90 - incidence_deg)};
     int n = 0;
     for (int i = 0; i < 200; ++i) n += sonar.read(w, robot)[3] >= params.max_sonar_range_mm;
     return n;
@@ -92,7 +93,7 @@ TEST_CASE("sonar misses a wall at steep incidence (specular reflection), and a s
 }
 
 TEST_CASE("kinematics: acceleration limits, rotation, MOVE and HEAD") {
-  Simulation s(office(), *pioneer::find_robot_params("pion1m"), {}, starting_at(Pose2{11000, 4500, 0}));
+  Simulation s(office(), *pioneer::find_robot_params("pion1m"), {}, starting_at(geometry::Pose{11000, 4500, 0}));
   s.command(cmd(pioneer::Command::vel, 300));
   s.advance_cycle();
   // 300 mm/s^2 by default: 30 mm/s after 0.1 s.
@@ -107,7 +108,7 @@ TEST_CASE("kinematics: acceleration limits, rotation, MOVE and HEAD") {
 
   s.command(cmd(pioneer::Command::head, 90));
   run(s, 3);
-  CHECK(s.odometry().th_rad == doctest::Approx(90 * kDeg).epsilon(0.01));
+  CHECK(s.odometry().th_rad == doctest::Approx(deg_to_rad(90)).epsilon(0.01));
   s.command(cmd(pioneer::Command::move, -500));
   run(s, 5);
   CHECK(s.truth().pose.y_mm == doctest::Approx(4500 - 500).epsilon(0.01));
@@ -120,7 +121,7 @@ TEST_CASE("kinematics: acceleration limits, rotation, MOVE and HEAD") {
 }
 
 TEST_CASE("collisions: no passing through walls, stall flags in the SIP") {
-  Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, starting_at(Pose2{14000, 4500, 0}));
+  Simulation s(office(), *pioneer::find_robot_params("p3dx-sh"), {}, starting_at(geometry::Pose{14000, 4500, 0}));
   s.command(cmd(pioneer::Command::vel, 400));
   run(s, 6);
   // Stopped by the east wall of Room12 at one body radius (ARIA's RobotRadius, 250 mm).
@@ -146,7 +147,7 @@ TEST_CASE("doors: closed is a wall across the gap, and doors change at a given t
   scenario.doors = {{"Door4", false}};
   scenario.door_changes = {{3.0, {"Door4", true}}};
   // Below Door4 in Room12, facing north through the gap toward Corridor1.
-  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, starting_at(Pose2{12450, 6300, 90 * kDeg}));
+  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, starting_at(geometry::Pose{12450, 6300, deg_to_rad(90)}));
   CHECK_FALSE(s.world().door_open("Door4"));
   s.command(cmd(pioneer::Command::vel, 300));
   run(s, 2.5);
@@ -170,7 +171,7 @@ TEST_CASE("obstacles the map does not know block the robot and echo") {
   const auto box = parse_obstacle("13000,4000,13400,5000", error);
   REQUIRE(box);
   scenario.obstacles = {*box};
-  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, starting_at(Pose2{11000, 4500, 0}));
+  Simulation s(office(), *pioneer::find_robot_params("pion1m"), scenario, starting_at(geometry::Pose{11000, 4500, 0}));
   s.command(cmd(pioneer::Command::vel, 300));
   run(s, 10);
   CHECK(s.truth().pose.x_mm == doctest::Approx(13000 - 230).epsilon(0.002));
@@ -186,8 +187,8 @@ TEST_CASE("obstacles the map does not know block the robot and echo") {
 }
 
 TEST_CASE("SIP encoding uses the announced subclass's units") {
-  Simulation p1(office(), *pioneer::find_robot_params("pion1m"), {}, starting_at(Pose2{11000, 4500, 0}));
-  Simulation p3(office(), *pioneer::find_robot_params("p3dx-sh"), {}, starting_at(Pose2{11000, 4500, 0}));
+  Simulation p1(office(), *pioneer::find_robot_params("pion1m"), {}, starting_at(geometry::Pose{11000, 4500, 0}));
+  Simulation p3(office(), *pioneer::find_robot_params("p3dx-sh"), {}, starting_at(geometry::Pose{11000, 4500, 0}));
   for (auto* s : {&p1, &p3}) {
     s->command(cmd(pioneer::Command::vel, 200));
     s->command(cmd(pioneer::Command::rvel, 10));
@@ -211,7 +212,7 @@ TEST_CASE("SIP encoding uses the announced subclass's units") {
 }
 
 TEST_CASE("odometry errors: distance and turn scale errors show in the odometry, not in the truth") {
-  auto options = starting_at(Pose2{11000, 4500, 0});
+  auto options = starting_at(geometry::Pose{11000, 4500, 0});
   options.odometry_distance_error = 0.05;
   options.odometry_turn_error = -0.1;
   Simulation s(office(), *pioneer::find_robot_params("pion1m"), {}, options);
@@ -230,7 +231,7 @@ TEST_CASE("odometry errors: distance and turn scale errors show in the odometry,
   // HEAD is obeyed in the odometry's frame.
   s.command(cmd(pioneer::Command::head, 0));
   run(s, 3);
-  CHECK(std::abs(s.odometry().th_rad) < 0.5 * kDeg);
+  CHECK(std::abs(s.odometry().th_rad) < deg_to_rad(0.5));
   // SETO zeroes the odometry where the robot stands.
   s.command(cmd(pioneer::Command::seto, 0));
   CHECK(s.odometry().x_mm == 0);

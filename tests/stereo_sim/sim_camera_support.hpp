@@ -17,7 +17,7 @@ inline const map::Map& office() {
   return map;
 }
 
-inline sim::Simulation office_at(sim::Pose2 start, sim::Scenario scenario = {}) {
+inline sim::Simulation office_at(geometry::Pose start, sim::Scenario scenario = {}) {
   sim::SimulationOptions options;
   options.start = start;
   return sim::Simulation(sim::World(office()), *pioneer::find_robot_params("pion1m"), std::move(scenario), options);
@@ -29,7 +29,7 @@ inline sim::Simulation office_at(sim::Pose2 start, sim::Scenario scenario = {}) 
 struct RangeTruth {
   double measured_mm = 0, true_mm = 0;
 };
-inline std::optional<RangeTruth> truth_of(const stereo::RangeSample& s, const sim::World& world, const sim::Pose2& robot,
+inline std::optional<RangeTruth> truth_of(const stereo::RangeSample& s, const sim::World& world, const geometry::Pose& robot,
                                           const sim::StereoHeadGeometry& head) {
   const double c = std::cos(robot.th_rad), n = std::sin(robot.th_rad);
   const double eye_x = head.forward_m * 1000, eye_y = head.baseline_m / 2 * 1000;  // robot frame, mm

@@ -36,7 +36,7 @@ inline Sensed run(sim::Simulation& simulation, const std::string& behavior, cons
     if (!why.empty()) result.why = why;
   };
   const auto start = simulation.truth().pose;
-  robot::Controller controller(test::office(), simulation.params(), {start.x_mm, start.y_mm, start.th_rad}, hooks);
+  robot::Controller controller(test::office(), simulation.params(), start, hooks);
   std::optional<behaviors::StereoPerception> perception;
   if (source) {
     perception.emplace(std::move(source), sim::true_calibration(head));

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
 #include "stereo_lockstep.hpp"
 
 using namespace tino;
@@ -23,12 +24,12 @@ TEST_CASE("DetectLight with a stereo head reads the camera in every office room,
       // Another room lit or dark the other way: light stays in its room.
       const std::string other = room.name == "Room10" ? "Room11" : "Room10";
       scenario.lights.push_back({other, !lit});
-      const sim::Pose2 centre{(room.min.x + room.max.x) / 2, (room.min.y + room.max.y) / 2, 0.3};
+      const geometry::Pose centre{(room.min.x + room.max.x) / 2, (room.min.y + room.max.y) / 2, 0.3};
       sim::Simulation simulation = test::office_at(centre, scenario);
       const auto sensed = test::run(simulation, "DetectLight", room.name, test::camera_of(simulation));
       MESSAGE(fmt::format("{} {}: sensed {} in {:.1f} s{}", room.name, lit ? "lit" : "dark",
                           sensed.outcome == Outcome::succeeded ? (sensed.open ? "on" : "off") : "nothing",
-                          sensed.cycles / 10.0, sensed.why.empty() ? "" : " - " + sensed.why));
+                          geometry::cycles_to_seconds(sensed.cycles), sensed.why.empty() ? "" : " - " + sensed.why));
       CHECK(sensed.outcome == Outcome::succeeded);
       CHECK(sensed.open == simulation.world().light_on(room.name));
       CHECK(sensed.cycles < 20);  // two images: no revolution needed

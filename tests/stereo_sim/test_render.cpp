@@ -11,6 +11,7 @@
 #include <fmt/format.h>
 #include <opencv2/core.hpp>
 
+#include "geometry/geometry.hpp"
 #include "sim_camera_support.hpp"
 #include "stereo/range_sensor.hpp"
 
@@ -18,7 +19,7 @@ using namespace tino;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 double thread_cpu_s() {
   timespec t{};
@@ -60,14 +61,14 @@ RangeStats range_against_truth(sim::Simulation& simulation, const sim::StereoHea
 TEST_CASE("rendered office views range like the world: corridor, room, slanted wall, with lens distortion") {
   struct View {
     const char* what;
-    sim::Pose2 pose;
+    geometry::Pose pose;
     double k1;
   };
-  for (const View& v : {View{"Corridor1 toward its west end", {9000, 8000, 180 * kDeg}, 0.0},
-                        View{"Corridor1 at Door4, facing it", {12450, 8000, -90 * kDeg}, 0.0},
-                        View{"Room12 facing its east wall at a slant", {12000, 4500, 20 * kDeg}, 0.0},
-                        View{"Corridor5 northward, lenses k1 0.10", {6000, 3000, 90 * kDeg}, 0.10},
-                        View{"Room13, lenses k1 0.08", {2500, 4500, 160 * kDeg}, 0.08}}) {
+  for (const View& v : {View{"Corridor1 toward its west end", {9000, 8000, deg_to_rad(180)}, 0.0},
+                        View{"Corridor1 at Door4, facing it", {12450, 8000, -deg_to_rad(90)}, 0.0},
+                        View{"Room12 facing its east wall at a slant", {12000, 4500, deg_to_rad(20)}, 0.0},
+                        View{"Corridor5 northward, lenses k1 0.10", {6000, 3000, deg_to_rad(90)}, 0.10},
+                        View{"Room13, lenses k1 0.08", {2500, 4500, deg_to_rad(160)}, 0.08}}) {
     CAPTURE(v.what);
     sim::Simulation simulation = test::office_at(v.pose);
     sim::StereoHeadGeometry head;
@@ -82,7 +83,7 @@ TEST_CASE("rendered office views range like the world: corridor, room, slanted w
 }
 
 TEST_CASE("a closed door is a surface in the gap, an open one shows the room, and a lit room is brighter") {
-  const sim::Pose2 at_door4{12450, 8000, -90 * kDeg};  // in Corridor1, 1 m from Door4's gap
+  const geometry::Pose at_door4{12450, 8000, -deg_to_rad(90)};  // in Corridor1, 1 m from Door4's gap
   sim::StereoHeadGeometry head;
   stereo::StereoRangeSensor sensor(sim::true_calibration(head));
   auto middle_range = [&](sim::Simulation& s) {
@@ -90,7 +91,7 @@ TEST_CASE("a closed door is a surface in the gap, an open one shows the room, an
     const auto reading = sensor.process(camera.render(s.world(), s.truth().pose, 0));
     std::vector<double> d;
     for (const auto& sample : reading.range.samples)
-      if (sample.valid && std::abs(sample.angle) < 10 * kDeg) d.push_back(sample.distance);
+      if (sample.valid && std::abs(sample.angle) < deg_to_rad(10)) d.push_back(sample.distance);
     REQUIRE(d.size() > 10);
     std::nth_element(d.begin(), d.begin() + d.size() / 2, d.end());
     return d[d.size() / 2];
@@ -103,7 +104,7 @@ TEST_CASE("a closed door is a surface in the gap, an open one shows the room, an
   CHECK(closed_m == doctest::Approx(1.0).epsilon(0.05));  // the gap is 1000 mm from the robot's centre
   CHECK(open_m > 3.5);                                    // Room12's far wall, 5 m away
 
-  const sim::Pose2 in_room12{12500, 4500, 0};
+  const geometry::Pose in_room12{12500, 4500, 0};
   sim::Scenario lit;
   lit.lights.push_back({"Room12", true});
   sim::Simulation dark_room = test::office_at(in_room12), lit_room = test::office_at(in_room12, lit);
@@ -137,8 +138,8 @@ TEST_CASE("the head's geometry is checked: bad sizes, focal lengths, heights and
 TEST_CASE("a tilted 320x240 head still ranges the walls in its middle rows") {
   sim::StereoHeadGeometry head;
   head.height = 240;
-  head.tilt_rad = 5 * kDeg;
-  sim::Simulation simulation = test::office_at({9000, 8000, 180 * kDeg});
+  head.tilt_rad = deg_to_rad(5);
+  sim::Simulation simulation = test::office_at({9000, 8000, deg_to_rad(180)});
   const RangeStats stats = range_against_truth(simulation, head);
   MESSAGE(fmt::format("320x240 tilted 5 deg: {} of {} ranged, {} within 5%, median {:.2f}%", stats.valid, stats.columns,
                       stats.within5, 100 * stats.median_error));
@@ -147,7 +148,7 @@ TEST_CASE("a tilted 320x240 head still ranges the walls in its middle rows") {
 }
 
 TEST_CASE("speed: the simulator with the camera on runs at least 10x real time") {
-  sim::Simulation simulation = test::office_at({15000, 8000, 180 * kDeg});
+  sim::Simulation simulation = test::office_at({15000, 8000, deg_to_rad(180)});
   sim::StereoCamera camera({});
   simulation.command({static_cast<std::uint8_t>(pioneer::Command::vel), 200, {}});
   simulation.command({static_cast<std::uint8_t>(pioneer::Command::rvel), 5, {}});
@@ -166,14 +167,14 @@ TEST_CASE("speed: the simulator with the camera on runs at least 10x real time")
   const double real_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The thread's CPU time is what the simulator needs; the wall clock also
   // counts the other programs this shared machine runs.
-  const double factor = cycles * sim::Simulation::kCycleS / cpu_s;
+  const double factor = cycles * geometry::kCycleS / cpu_s;
   MESSAGE(fmt::format("{} cycles with a 320x120 pair each: {:.2f} ms CPU per cycle on this thread, {:.2f} ms in all "
                       "threads, {:.2f} ms wall; {:.0f}x real time by the thread's CPU, {:.0f}x by the process's, "
                       "{:.0f}x by the wall clock (checksum {})",
                       cycles, 1000 * cpu_s / cycles, 1000 * process_s / cycles, 1000 * real_s / cycles, factor,
-                      cycles * sim::Simulation::kCycleS / process_s, cycles * sim::Simulation::kCycleS / real_s, checksum));
+                      cycles * geometry::kCycleS / process_s, cycles * geometry::kCycleS / real_s, checksum));
 #if defined(NDEBUG) && !defined(TINO_SANITIZED)
   CHECK(factor >= 10);
-  CHECK(cycles * sim::Simulation::kCycleS / process_s >= 10);
+  CHECK(cycles * geometry::kCycleS / process_s >= 10);
 #endif
 }

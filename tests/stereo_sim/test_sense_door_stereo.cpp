@@ -8,6 +8,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
 #include "behaviors/artifacts.hpp"
 #include "stereo_lockstep.hpp"
 
@@ -19,11 +20,11 @@ using test::Sensed;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using tino::geometry::deg_to_rad;
 
 // Where FollowCorridor leaves a robot for `door`: on its corridor's centre
 // line, facing along the corridor (the door to one side).
-sim::Pose2 approach(const map::Door& door) {
+geometry::Pose approach(const map::Door& door) {
   const map::Map& map = test::office();
   const map::Corridor& corridor = behaviors::corridor_named(map, door.joins[0]);
   const map::Point at = behaviors::door_approach(map, corridor, door);
@@ -45,7 +46,7 @@ TEST_CASE("SenseDoorStereo senses every office door, open and closed, from its c
       const Sensed sensed = run(simulation, "SenseDoorStereo", door.name, camera_of(simulation));
       MESSAGE(fmt::format("{} {}: sensed {} in {:.1f} s{}", door.name, open ? "open" : "closed",
                           sensed.outcome == Outcome::succeeded ? (sensed.open ? "open" : "closed") : "nothing",
-                          sensed.cycles / 10.0, sensed.why.empty() ? "" : " - " + sensed.why));
+                          geometry::cycles_to_seconds(sensed.cycles), sensed.why.empty() ? "" : " - " + sensed.why));
       CHECK(sensed.outcome == Outcome::succeeded);
       CHECK(sensed.open == simulation.world().door_open(door.name));
       ++total;
@@ -65,7 +66,7 @@ TEST_CASE("SenseDoorStereo through distorted lenses and from a slant still reads
     sim::Scenario scenario;
     scenario.doors.push_back({"Door4", open});
     // 1.4 m east of the gap's middle in Corridor1: the door seen at about 35 degrees.
-    sim::Simulation simulation = test::office_at({13450, 8000, 180 * kDeg}, scenario);
+    sim::Simulation simulation = test::office_at({13450, 8000, deg_to_rad(180)}, scenario);
     const Sensed sensed = run(simulation, "SenseDoorStereo", "Door4", camera_of(simulation, head), head);
     CHECK(sensed.outcome == Outcome::succeeded);
     CHECK(sensed.open == open);
