@@ -5,6 +5,7 @@
 #include "codegen/emit.hpp"
 #include "codegen/names.hpp"
 #include "codegen/plan_walk.hpp"
+#include "geometry/geometry.hpp"
 
 namespace tino::codegen {
 
@@ -18,7 +19,7 @@ std::string comment_safe(const std::string& text) {
 
 // Colbert's `timeout N` counts 100 ms cycles (thesis 3.2.4: `start FollowCorridor(C,D) timeout 100;`).
 std::string colbert_timeout(const plan::Step& step) {
-  return step.binding.timeout ? fmt::format(" timeout {}", step.binding.timeout->count() / 100) : "";
+  return step.binding.timeout ? fmt::format(" timeout {}", *step.binding.timeout / geometry::kCycle) : "";
 }
 
 void colbert_branch(const plan::Step& first, int depth, std::string& out) {

@@ -8,11 +8,12 @@
 
 #include "frontend/ast.hpp"
 #include "frontend/diagnostics.hpp"
+#include "geometry/geometry.hpp"
 
 namespace tino::kb {
 
-// The runtime executor's cycle (tino::activity::cycle_time, thesis 3.2.4).
-inline constexpr std::chrono::milliseconds executor_cycle{100};
+// The runtime executor's cycle (thesis 3.2.4).
+inline constexpr std::chrono::milliseconds executor_cycle = geometry::kCycle;
 
 // The timeout in whole cycles, or nothing (after an error) when it is not a
 // timeout the executor can honour.
