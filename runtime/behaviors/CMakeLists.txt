@@ -7,7 +7,7 @@ find_package(nlohmann_json 3.10 REQUIRED)
 add_library(tino_behaviors lps.cpp artifacts.cpp fuzzy_blender.cpp behaviors.cpp vocabulary.cpp standard_vocabulary.cpp
                            manifest_writer.cpp detect_light.cpp gripper.cpp sense_door_stereo.cpp)
 target_include_directories(tino_behaviors PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>)
-target_link_libraries(tino_behaviors PUBLIC tino_executor tino_map tino_pioneer PRIVATE PkgConfig::FUZZYLITE nlohmann_json::nlohmann_json)
+target_link_libraries(tino_behaviors PUBLIC tino_executor tino_geometry tino_map PRIVATE PkgConfig::FUZZYLITE nlohmann_json::nlohmann_json)
 
 # The stereo head behind behaviors/stereo_head.hpp: the only part of the
 # behaviors that needs OpenCV (not exported: the package's behaviors stay free of it).

@@ -198,7 +198,7 @@ Tick SenseDoor::step() {
   // Read only standing still, and each ping once (a Pioneer 1 fires its sonars in turn).
   if (std::abs(lps_.vel_mm_s()) > 30 || !sonar->fresh || lps_.cycle() == last_cycle_) return {};
   last_cycle_ = lps_.cycle();
-  readings_.push_back(sonar->echo ? sonar->range_mm : lps_.params().max_sonar_range_mm);
+  readings_.push_back(sonar->echo ? sonar->range_mm : lps_.body().max_sonar_range_mm);
   if (static_cast<int>(readings_.size()) < tuning_.sense_samples) return {};
 
   auto sorted = readings_;

@@ -8,8 +8,6 @@ namespace tino::behaviors {
 
 using executor::Progress;
 using executor::Tick;
-using pioneer::GripperCommand;
-using pioneer::GripperSwitches;
 
 namespace {
 
@@ -66,7 +64,7 @@ Tick PickUp::step() {
       ++phase_;
       return {};
     case 1:
-      if (!command_until(GripperCommand::grip_close, paddles_shut)) return {};
+      if (!command_until(GripperCommand::close, paddles_shut)) return {};
       if (!switches().inner_beam) return fail("the paddles closed on nothing");
       ++phase_;
       return {};
@@ -92,7 +90,7 @@ Tick PutDown::step() {
       ++phase_;
       return {};
     case 2:
-      if (!command_until(GripperCommand::grip_open, paddles_opened)) return {};
+      if (!command_until(GripperCommand::open, paddles_opened)) return {};
       ++phase_;
       return {};
     default:

@@ -16,8 +16,8 @@
 #include <vector>
 
 #include "behaviors/lps.hpp"
+#include "behaviors/robot_state.hpp"
 #include "executor/behavior_catalogue.hpp"
-#include "pioneer/gripper.hpp"
 
 namespace tino::behaviors {
 
@@ -25,11 +25,11 @@ namespace tino::behaviors {
 // (link runner, lock-step test) to send to the robot.
 class GripperChannel {
  public:
-  void send(pioneer::GripperCommand command) { pending_.push_back(command); }
-  std::vector<pioneer::GripperCommand> take() { return std::exchange(pending_, {}); }
+  void send(GripperCommand command) { pending_.push_back(command); }
+  std::vector<GripperCommand> take() { return std::exchange(pending_, {}); }
 
  private:
-  std::vector<pioneer::GripperCommand> pending_;
+  std::vector<GripperCommand> pending_;
 };
 
 struct GripperTuning {
@@ -45,10 +45,10 @@ class GripperSequence : public executor::RunningBehavior {
  protected:
   GripperSequence(const Lps& lps, GripperChannel& gripper, std::string name, GripperTuning tuning);
   // Sends `command` once, then waits until `done(switches)`; true when it is.
-  bool command_until(pioneer::GripperCommand command, bool (*done)(const pioneer::GripperSwitches&));
+  bool command_until(GripperCommand command, bool (*done)(const GripperSwitches&));
   // A failure when the robot has no gripper or the sequence takes too long.
   std::optional<executor::Tick> trouble();
-  const pioneer::GripperSwitches& switches() const { return *lps_.gripper(); }
+  const GripperSwitches& switches() const { return *lps_.gripper(); }
   executor::Tick fail(const std::string& why);
 
   const Lps& lps_;

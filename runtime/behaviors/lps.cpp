@@ -15,19 +15,19 @@ Local SonarEcho::hit() const {
   return {sensor.x + range_mm * std::cos(heading_rad), sensor.y + range_mm * std::sin(heading_rad)};
 }
 
-Lps::Lps(const map::Map& map, pioneer::RobotParams params, geometry::Pose start, LpsOptions options)
-    : map_(map), params_(std::move(params)), anchor_(start), options_(options), pose_(start) {}
+Lps::Lps(const map::Map& map, RobotBody body, geometry::Pose start, LpsOptions options)
+    : map_(map), body_(std::move(body)), anchor_(start), options_(options), pose_(start) {}
 
-void Lps::update(const pioneer::RobotState& state) {
+void Lps::update(const RobotState& state) {
   // Odometry is a frame fixed at the anchor: rotate it into the map.
-  odometry_ = {state.x_mm, state.y_mm, state.th_rad};
+  odometry_ = state.odometry;
   const double c = std::cos(anchor_.th_rad), s = std::sin(anchor_.th_rad);
-  pose_.x_mm = anchor_.x_mm + c * state.x_mm - s * state.y_mm;
-  pose_.y_mm = anchor_.y_mm + s * state.x_mm + c * state.y_mm;
-  pose_.th_rad = geometry::normalise_angle(anchor_.th_rad + state.th_rad);
-  cycle_ = state.sip_count;
+  pose_.x_mm = anchor_.x_mm + c * odometry_.x_mm - s * odometry_.y_mm;
+  pose_.y_mm = anchor_.y_mm + s * odometry_.x_mm + c * odometry_.y_mm;
+  pose_.th_rad = geometry::normalise_angle(anchor_.th_rad + odometry_.th_rad);
+  cycle_ = state.cycle;
   vel_mm_s_ = state.vel_mm_s;
-  stalled_cycles_ = (state.left_stall || state.right_stall) ? stalled_cycles_ + 1 : 0;
+  stalled_cycles_ = state.stalled ? stalled_cycles_ + 1 : 0;
   light_level_ = state.light_level;
   gripper_ = state.gripper;
 
@@ -36,10 +36,10 @@ void Lps::update(const pioneer::RobotState& state) {
   for (const auto& sonar : state.sonars) {
     SonarEcho echo;
     echo.range_mm = sonar.range_mm;
-    echo.heading_rad = geometry::deg_to_rad(sonar.pose.heading_deg);
-    echo.sensor = {sonar.pose.x_mm, sonar.pose.y_mm};
-    echo.echo = sonar.updated_at_sip > 0 && sonar.range_mm > 0 && sonar.range_mm < params_.max_sonar_range_mm - 1;
-    echo.fresh = sonar.updated_at_sip == state.sip_count;
+    echo.heading_rad = sonar.mount.heading_rad;
+    echo.sensor = {sonar.mount.x_mm, sonar.mount.y_mm};
+    echo.echo = sonar.ever_read && sonar.range_mm > 0 && sonar.range_mm < body_.max_sonar_range_mm - 1;
+    echo.fresh = sonar.fresh;
     sonars_.push_back(echo);
     if (echo.echo && echo.fresh) points_.push_back({to_map(echo.hit()), cycle_});
   }
@@ -77,7 +77,7 @@ double Lps::distance_to(map::Point p) const { return to_robot(p).distance(); }
 double Lps::bearing_to(map::Point p) const { return to_robot(p).bearing_rad(); }
 
 double Lps::clearance(double from_rad, double to_rad) const {
-  double nearest = params_.max_sonar_range_mm;
+  double nearest = body_.max_sonar_range_mm;
   for (const auto& point : points_) {
     const Local local = to_robot(point.where);
     const double bearing = local.bearing_rad();

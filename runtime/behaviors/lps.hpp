@@ -10,9 +10,8 @@
 #include <vector>
 
 #include "geometry/geometry.hpp"
+#include "behaviors/robot_state.hpp"
 #include "map/map.hpp"
-#include "pioneer/robot_params.hpp"
-#include "pioneer/robot_state.hpp"
 
 namespace tino::behaviors {
 
@@ -48,12 +47,12 @@ struct LpsOptions {
 class Lps {
  public:
   // `start` is where the robot stood (map frame) when its odometry read (0, 0, 0).
-  Lps(const map::Map& map, pioneer::RobotParams params, geometry::Pose start, LpsOptions options = {});
+  Lps(const map::Map& map, RobotBody body, geometry::Pose start, LpsOptions options = {});
 
-  void update(const pioneer::RobotState& state);
+  void update(const RobotState& state);
 
   const map::Map& map() const { return map_; }
-  const pioneer::RobotParams& params() const { return params_; }
+  const RobotBody& body() const { return body_; }
   const geometry::Pose& pose() const { return pose_; }
   // The odometry of the last state, in the odometry's own frame.
   const geometry::Pose& odometry() const { return odometry_; }
@@ -68,7 +67,7 @@ class Lps {
   double vel_mm_s() const { return vel_mm_s_; }
   // The photocell (0 dark to 1) and the gripper, when the robot reports them.
   std::optional<double> light_level() const { return light_level_; }
-  const std::optional<pioneer::GripperSwitches>& gripper() const { return gripper_; }
+  const std::optional<GripperSwitches>& gripper() const { return gripper_; }
 
   Local to_robot(map::Point p) const;
   map::Point to_map(Local p) const;
@@ -85,7 +84,7 @@ class Lps {
 
  private:
   const map::Map& map_;
-  pioneer::RobotParams params_;
+  RobotBody body_;
   geometry::Pose anchor_;  // the map pose where the odometry would read (0, 0, 0)
   LpsOptions options_;
   geometry::Pose odometry_;
@@ -96,7 +95,7 @@ class Lps {
   int stalled_cycles_ = 0;
   double vel_mm_s_ = 0;
   std::optional<double> light_level_;
-  std::optional<pioneer::GripperSwitches> gripper_;
+  std::optional<GripperSwitches> gripper_;
 };
 
 }  // namespace tino::behaviors

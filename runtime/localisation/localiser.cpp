@@ -71,7 +71,7 @@ geometry::Pose Localiser::update(const behaviors::Lps& lps) {
     filter_.emplace(lps.pose(), options_.filter);
     last_odometry_ = odometry;
     last_extraction_ = lps.cycle();
-    max_range_mm_ = lps.params().max_sonar_range_mm;
+    max_range_mm_ = lps.body().max_sonar_range_mm;
   }
   // The wheels' step as the sim and a Pioneer integrate it: a distance along
   // the mean heading and a turn.

@@ -1,7 +1,7 @@
 # The on-robot runtime: the controller (LPS, blender, behavior vocabulary,
 # executor per SIP cycle), the loop over a Pioneer link, the program every
 # robot shares (robot_program.hpp), and tino-robot.
-add_library(tino_robot_runtime controller.cpp link_runner.cpp)
+add_library(tino_robot_runtime controller.cpp pioneer_adapter.cpp link_runner.cpp)
 target_include_directories(tino_robot_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>)
 target_link_libraries(tino_robot_runtime PUBLIC tino_behaviors tino_executor tino_localisation tino_pioneer tino_program)
 

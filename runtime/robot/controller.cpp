@@ -5,18 +5,18 @@
 
 namespace tino::robot {
 
-Controller::Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, pioneer::RobotParams params,
+Controller::Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, behaviors::RobotBody body,
                        geometry::Pose start, executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
-    : lps_(map, std::move(params), start),
+    : lps_(map, std::move(body), start),
       localiser_(map),
       catalogue_(vocabulary, lps_, blender_, tuning),
       executor_(catalogue_, std::move(hooks)) {}
 
-Controller::Controller(const map::Map& map, pioneer::RobotParams params, geometry::Pose start,
+Controller::Controller(const map::Map& map, behaviors::RobotBody body, geometry::Pose start,
                        executor::ExecutorHooks hooks, behaviors::BehaviorTuning tuning)
-    : Controller(map, behaviors::standard_vocabulary(), std::move(params), start, std::move(hooks), tuning) {}
+    : Controller(map, behaviors::standard_vocabulary(), std::move(body), start, std::move(hooks), tuning) {}
 
-behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
+behaviors::MotionCommand Controller::cycle(const behaviors::RobotState& state) {
   lps_.update(state);
   if (localiser_.enabled()) lps_.relocate(localiser_.update(lps_));
   if (on_localised) on_localised(lps_);

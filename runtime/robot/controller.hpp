@@ -11,13 +11,13 @@
 #include "activity/activity.hpp"
 #include "behaviors/fuzzy_blender.hpp"
 #include "behaviors/lps.hpp"
+#include "behaviors/robot_state.hpp"
 #include "behaviors/vocabulary.hpp"
 #include "executor/robot_executor.hpp"
 #include "geometry/geometry.hpp"
 #include "localisation/localiser.hpp"
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
-#include "pioneer/robot_params.hpp"
-#include "pioneer/robot_state.hpp"
 
 namespace tino::robot {
 
@@ -25,10 +25,10 @@ class Controller {
  public:
   // `map` and `vocabulary` must outlive the controller; `start` is the
   // robot's map pose where its odometry reads zero.
-  Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, pioneer::RobotParams params,
+  Controller(const map::Map& map, const behaviors::Vocabulary& vocabulary, behaviors::RobotBody body,
              geometry::Pose start, executor::ExecutorHooks hooks = {}, behaviors::BehaviorTuning tuning = {});
   // With the standard vocabulary.
-  Controller(const map::Map& map, pioneer::RobotParams params, geometry::Pose start, executor::ExecutorHooks hooks = {},
+  Controller(const map::Map& map, behaviors::RobotBody body, geometry::Pose start, executor::ExecutorHooks hooks = {},
              behaviors::BehaviorTuning tuning = {});
   Controller(const Controller&) = delete;
   Controller& operator=(const Controller&) = delete;
@@ -37,9 +37,9 @@ class Controller {
   // One cycle: the LPS takes the new state, the localiser corrects its pose
   // against the map, the behaviors step and post their wishes, the blender
   // turns them into the velocities to send.
-  behaviors::MotionCommand cycle(const pioneer::RobotState& state);
+  behaviors::MotionCommand cycle(const behaviors::RobotState& state);
   // The GRIPPER commands the last cycle's behaviors asked for, to send after its velocities.
-  std::vector<pioneer::GripperCommand> take_gripper_commands() { return catalogue_.gripper().take(); }
+  std::vector<behaviors::GripperCommand> take_gripper_commands() { return catalogue_.gripper().take(); }
   bool running() const { return executor_.running(); }
   // The stereo head SenseDoorStereo reads (null: none); it must outlive the controller.
   void attach_stereo(const behaviors::StereoHead* head) { catalogue_.attach_stereo(head); }

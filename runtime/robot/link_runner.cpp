@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "pioneer/command.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 namespace tino::robot {
 
@@ -67,15 +67,12 @@ RunReport run_on_link(pioneer::Link& link, Controller& controller, activity::Act
     const pioneer::RobotState state = link.state();
     last_sip = state.sip_count;
     const auto t0 = clock::now();
-    const behaviors::MotionCommand command = controller.cycle(state);
+    const behaviors::MotionCommand command = controller.cycle(state_of(state));
     const double us = std::chrono::duration<double, std::micro>(clock::now() - t0).count();
     busy_us += us;
     report.max_cycle_us = std::max(report.max_cycle_us, us);
     ++report.cycles;
-    link.set_velocity(command.vel_mm_s);
-    link.set_rot_velocity(command.rot_vel_rad_s);
-    for (const auto gripper : controller.take_gripper_commands())
-      link.send(pioneer::make_command(pioneer::Command::gripper, static_cast<int>(gripper)));
+    send(link, command, controller.take_gripper_commands());
   }
   const activity::Outcome outcome = controller.executor().outcome();
   const std::exception_ptr error = controller.executor().error();

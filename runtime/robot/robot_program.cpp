@@ -17,6 +17,7 @@
 #include "program/interrupts.hpp"
 #include "robot/controller.hpp"
 #include "robot/link_runner.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "robot/robot_activities.hpp"
 #include "replan/replanner.hpp"
 
@@ -170,7 +171,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
       if (print) print(entry, why);
     };
   }
-  Controller controller(map, *vocabulary, *params, start, hooks);
+  Controller controller(map, *vocabulary, body_of(*params), start, hooks);
   if (replanner) {
     controller.on_localised = [&](const behaviors::Lps& lps) {
       replanner->observe_pose(lps.pose().point(), controller.executor().cycle() + 1);  // the cycle about to step

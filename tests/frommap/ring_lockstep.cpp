@@ -11,6 +11,7 @@
 
 #include "mission/lockstep.hpp"
 #include "ring100_activities.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 namespace tino::test {
 
@@ -35,7 +36,7 @@ CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::str
   auto simulation = office_simulation(ring100, scenario, "pion1m", 11, kRingStart);
   pioneer::SipInterpreter interpreter(simulation.params());
   pioneer::RobotState state;
-  robot::Controller controller(ring100, simulation.params(), kRingStart);
+  robot::Controller controller(ring100, robot::body_of(simulation.params()), kRingStart);
   controller.start(*generated::ring100::activities().make("COND_PLAN_FOR_Room100"));
   CycleCosts costs;
   while (controller.running() && costs.controller_wall_us.size() < max_cycles) {
@@ -46,7 +47,7 @@ CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::str
     std::string why;
     interpreter.apply(sip, state, why);
     const double wall2 = wall_us(), cpu2 = thread_cpu_us();
-    const behaviors::MotionCommand command = controller.cycle(state);
+    const behaviors::MotionCommand command = controller.cycle(robot::state_of(state));
     const double wall3 = wall_us(), cpu3 = thread_cpu_us();
     costs.simulator_wall_us.push_back(wall1 - wall0);
     costs.simulator_cpu_us.push_back(cpu1 - cpu0);

@@ -13,6 +13,7 @@
 #include "localisation/localiser.hpp"
 #include "mission/lockstep.hpp"
 #include "robot/controller.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "sim/simulation.hpp"
 #include "surveillance_activities.hpp"
 
@@ -73,13 +74,13 @@ PatrolRun run_patrol(const map::Map& office, const PatrolOptions& options) {
   localiser_options.enabled = options.localisation;
   localiser_options.echo_updates = options.echo_updates;
   localiser_options.segment_updates = options.segment_updates;
-  robot::Controller controller(office, simulation.params(), kInRoom10);
+  robot::Controller controller(office, robot::body_of(simulation.params()), kInRoom10);
   // The localiser is a value: replacing it before the first cycle configures it.
   controller.localiser() = localisation::Localiser(office, localiser_options);
 
   // A shadow of the controller's LPS and localiser, fed the same states: the
   // same computation, timed on its own.
-  behaviors::Lps shadow_lps(office, simulation.params(), kInRoom10);
+  behaviors::Lps shadow_lps(office, robot::body_of(simulation.params()), kInRoom10);
   localisation::Localiser shadow(office, localiser_options);
 
   PatrolRun run;

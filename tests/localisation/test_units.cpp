@@ -15,6 +15,7 @@
 #include "localisation/wall_extraction.hpp"
 #include "patrol.hpp"
 #include "pioneer/robot_params.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 using namespace tino;
 using namespace tino::localisation;
@@ -141,7 +142,7 @@ TEST_CASE("office walls: collinear walls share a line, doors are walls that may 
 
 TEST_CASE("LPS: relocating moves the pose and the kept echoes with it, and odometry goes on from there") {
   const auto params = *pioneer::find_robot_params("pion1m");
-  behaviors::Lps lps(test::office_map(), params, {15000, 8000, std::numbers::pi});
+  behaviors::Lps lps(test::office_map(), robot::body_of(params), {15000, 8000, std::numbers::pi});
   pioneer::RobotState state;
   state.sip_count = 1;
   state.sonars.resize(params.sonars.size());
@@ -150,7 +151,7 @@ TEST_CASE("LPS: relocating moves the pose and the kept echoes with it, and odome
     state.sonars[i].range_mm = 1000;
     state.sonars[i].updated_at_sip = 1;
   }
-  lps.update(state);
+  lps.update(robot::state_of(state));
   REQUIRE(!lps.obstacle_points().empty());
   const behaviors::Local seen = lps.to_robot(lps.obstacle_points().front().where);
   lps.relocate({14900, 8100, std::numbers::pi - 0.1});
@@ -161,7 +162,7 @@ TEST_CASE("LPS: relocating moves the pose and the kept echoes with it, and odome
   // 100 mm more on the odometry (its x axis is the start heading): along the new heading.
   state.sip_count = 2;
   state.x_mm = 100;
-  lps.update(state);
+  lps.update(robot::state_of(state));
   CHECK(lps.pose().x_mm == doctest::Approx(14900 + 100 * std::cos(std::numbers::pi - 0.1)));
   CHECK(lps.pose().y_mm == doctest::Approx(8100 + 100 * std::sin(std::numbers::pi - 0.1)));
 }
@@ -171,11 +172,11 @@ TEST_CASE("localiser: switched off, it hands back the LPS's pose and keeps no es
   options.enabled = false;
   Localiser localiser(test::office_map(), options);
   const auto params = *pioneer::find_robot_params("pion1m");
-  behaviors::Lps lps(test::office_map(), params, {15000, 8000, std::numbers::pi});
+  behaviors::Lps lps(test::office_map(), robot::body_of(params), {15000, 8000, std::numbers::pi});
   pioneer::RobotState state;
   state.sip_count = 1;
   state.x_mm = 50;
-  lps.update(state);
+  lps.update(robot::state_of(state));
   const auto pose = localiser.update(lps);
   CHECK(pose.x_mm == doctest::Approx(lps.pose().x_mm));
   CHECK_FALSE(localiser.filter());

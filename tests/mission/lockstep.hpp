@@ -14,6 +14,7 @@
 #include "pioneer/robot_state.hpp"
 #include "robot/controller.hpp"
 #include "sim/simulation.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 namespace tino::test {
 
@@ -30,11 +31,13 @@ class LockStep {
   explicit LockStep(sim::Simulation& simulation)
       : simulation_(simulation), interpreter_(simulation.params()) {}
 
-  // One cycle of robot time; returns the state the controller sees.
-  const pioneer::RobotState& advance() {
+  // One cycle of robot time; returns the state the controller sees, as the
+  // robot loop makes it from the SIP.
+  const behaviors::RobotState& advance() {
     simulation_.advance_cycle();
     std::string why;
-    interpreter_.apply(simulation_.sip(), state_, why);
+    interpreter_.apply(simulation_.sip(), sip_state_, why);
+    state_ = robot::state_of(sip_state_);
     return state_;
   }
   void command(const behaviors::MotionCommand& command) {
@@ -48,7 +51,7 @@ class LockStep {
     while (controller.running() && cycles < max_cycles) {
       command(controller.cycle(advance()));
       for (const auto gripper : controller.take_gripper_commands())
-        simulation_.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(gripper), {}});
+        simulation_.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(robot::to_pioneer(gripper)), {}});
       ++cycles;
     }
     command({});
@@ -58,7 +61,8 @@ class LockStep {
  private:
   sim::Simulation& simulation_;
   pioneer::SipInterpreter interpreter_;
-  pioneer::RobotState state_;
+  pioneer::RobotState sip_state_;
+  behaviors::RobotState state_;
 };
 
 }  // namespace tino::test

@@ -12,6 +12,7 @@
 
 #include "pioneer/link.hpp"
 #include "robot/controller.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "sim/sim_server.hpp"
 #include "support/mission_speed.hpp"
 
@@ -112,7 +113,7 @@ MissionRun fly(const Mission& mission) {
   REQUIRE(link.connect_and_wait(std::chrono::seconds(5)) == pioneer::LinkStatus::connected);
   REQUIRE(link.params());
 
-  robot::Controller controller(map, *link.params(), start);
+  robot::Controller controller(map, robot::body_of(*link.params()), start);
   robot::RunLimits limits;
   limits.max_cycles = geometry::seconds_to_cycles(mission.max_robot_s);
   // Three times what the robot time needs at this speed, and never less than a minute (ASan, a loaded machine).

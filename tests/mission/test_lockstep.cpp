@@ -10,6 +10,7 @@
 #include "geometry/geometry.hpp"
 #include "lockstep.hpp"
 #include "office_activities.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 using namespace tino;
 using activity::Outcome;
@@ -41,7 +42,7 @@ Mission run_lockstep(sim::Scenario scenario, activity::Activity activity, std::u
   };
   geometry::Pose home = robot::home_pose(office_map());
   if (start) home = {start->x_mm, start->y_mm, start->th_rad};
-  robot::Controller controller(office_map(), simulation.params(), home, hooks);
+  robot::Controller controller(office_map(), robot::body_of(simulation.params()), home, hooks);
   controller.start(std::move(activity));
   mission.cycles = lockstep.run(controller, max_cycles);
   mission.outcome = controller.executor().outcome();
@@ -209,7 +210,7 @@ TEST_CASE("lock-step: a blocked corridor makes FollowCorridor give up instead of
 TEST_CASE("lock-step: a timeout stops the behavior and the robot with it") {
   auto simulation = test::office_simulation(office_map(), {});
   test::LockStep lockstep(simulation);
-  robot::Controller controller(office_map(), simulation.params(), robot::home_pose(office_map()));
+  robot::Controller controller(office_map(), robot::body_of(simulation.params()), robot::home_pose(office_map()));
   Outcome seen = Outcome::stopped;
   controller.start(follow_with_timeout(seen));
   const auto cycles = lockstep.run(controller, 1000);
@@ -233,7 +234,7 @@ TEST_CASE("lock-step: odometry off by a few percent (distance and turn) still ta
     options.odometry_turn_error = turn_error;
     sim::Simulation simulation(sim::World(office_map()), *pioneer::find_robot_params("pion1m"), scenario, options);
     test::LockStep lockstep(simulation);
-    robot::Controller controller(office_map(), simulation.params(), robot::home_pose(office_map()));
+    robot::Controller controller(office_map(), robot::body_of(simulation.params()), robot::home_pose(office_map()));
     controller.localiser().set_enabled(false);  // dead reckoning alone (tests/localisation: with it)
     controller.start(generated::office::COND_PLAN_FOR_Room12());
     lockstep.run(controller, 3000);

@@ -10,6 +10,7 @@
 #include "office_activities.hpp"
 #include "pioneer/link.hpp"
 #include "robot/controller.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "sim/sim_server.hpp"
 
 using namespace tino;
@@ -42,7 +43,7 @@ TEST_CASE("mission: the link falls silent mid-mission - the run stops, says why,
   link_options.log = quiet("link");
   pioneer::Link link(link_options);
   REQUIRE(link.connect_and_wait(std::chrono::seconds(5)) == pioneer::LinkStatus::connected);
-  robot::Controller controller(map, *link.params(), robot::home_pose(map));
+  robot::Controller controller(map, robot::body_of(*link.params()), robot::home_pose(map));
   std::thread radio_silence([&] {
     std::this_thread::sleep_for(std::chrono::milliseconds(500));  // about 5 s of robot time: still in Corridor1
     simulator.set_muted(true);

@@ -15,6 +15,7 @@
 #include "activity/activity.hpp"
 #include "behaviors/artifacts.hpp"
 #include "lockstep.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 using namespace tino;
 using activity::Outcome;
@@ -84,7 +85,7 @@ Sensed sense(const map::Door& door, bool truth, const geometry::Pose& start, std
   sensed.open = !truth;
   executor::ExecutorHooks hooks;
   hooks.ended = [&](const activity::TraceEntry&, const std::string& why) { sensed.why = why; };
-  robot::Controller controller(office_map(), simulation.params(), start, hooks);
+  robot::Controller controller(office_map(), robot::body_of(simulation.params()), start, hooks);
   const activity::Action action{"SenseOpen" + door.name, {"SenseDoor", {door.name}}, 1};
   controller.start(sense_door(action, "Open" + door.name, sensed.open));
   sensed.cycles = lockstep.run(controller, 600);

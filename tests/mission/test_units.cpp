@@ -11,6 +11,7 @@
 #include "behaviors/fuzzy_blender.hpp"
 #include "behaviors/lps.hpp"
 #include "geometry/geometry.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 using namespace tino;
 using namespace tino::behaviors;
@@ -42,14 +43,14 @@ pioneer::RobotState state_with(const pioneer::RobotParams& params, std::map<std:
 
 struct Bench {
   pioneer::RobotParams params = *pioneer::find_robot_params("pion1m");
-  Lps lps{office(), params, geometry::Pose{10000, 8000, 0}};  // in Corridor1, facing east
+  Lps lps{office(), robot::body_of(params), geometry::Pose{10000, 8000, 0}};  // in Corridor1, facing east
   FuzzyBlender blender;
   std::uint64_t sip = 1;
 
   // Each situation is seen afresh: 100 SIPs after the last one.
   void see(std::map<std::size_t, double> ranges = {}) {
     sip += 100;
-    lps.update(state_with(params, std::move(ranges), sip));
+    lps.update(robot::state_of(state_with(params, std::move(ranges), sip)));
   }
   MotionCommand drive_to(map::Point goal, std::map<std::size_t, double> ranges = {}) {
     see(std::move(ranges));
@@ -83,10 +84,10 @@ TEST_CASE("artifacts: approach points, junctions and door passages of the office
 
 TEST_CASE("lps: odometry composed with the start pose, artifacts in the robot frame, sonar clearances") {
   const auto params = *pioneer::find_robot_params("pion1m");
-  Lps lps(office(), params, geometry::Pose{15000, 8000, std::numbers::pi});  // RobotHome, facing west
+  Lps lps(office(), robot::body_of(params), geometry::Pose{15000, 8000, std::numbers::pi});  // RobotHome, facing west
   auto state = state_with(params, {{3, 900}, {0, 700}});
   state.x_mm = 1000;  // one metre forward by odometry
-  lps.update(state);
+  lps.update(robot::state_of(state));
   CHECK(lps.pose().x_mm == doctest::Approx(14000));
   CHECK(lps.pose().y_mm == doctest::Approx(8000));
   const Local door4 = lps.to_robot({12450, 7000});  // ahead and to the left (south)

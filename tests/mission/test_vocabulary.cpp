@@ -12,6 +12,7 @@
 #include "behaviors/register_behaviors.hpp"
 #include "behaviors/standard_vocabulary.hpp"
 #include "geometry/geometry.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 using namespace tino;
 using namespace tino::behaviors;
@@ -39,7 +40,7 @@ std::string refusal(const Vocabulary& vocabulary, const activity::BehaviorReques
 }
 
 struct Robot {
-  Lps lps{office(), *pioneer::find_robot_params("pion1m"), geometry::Pose{15000, 8000, std::numbers::pi}};
+  Lps lps{office(), robot::body_of(*pioneer::find_robot_params("pion1m")), geometry::Pose{15000, 8000, std::numbers::pi}};
   FuzzyBlender blender;
   GripperChannel gripper;
 };

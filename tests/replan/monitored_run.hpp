@@ -14,6 +14,7 @@
 #include "geometry/geometry.hpp"
 #include "../mission/lockstep.hpp"
 #include "replan/replanner.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 namespace tino::test {
 
@@ -81,7 +82,7 @@ inline MonitoredRun run_monitored(RunSetup setup) {
   };
   geometry::Pose home = robot::home_pose(*setup.map);
   if (setup.start) home = {setup.start->x_mm, setup.start->y_mm, setup.start->th_rad};
-  robot::Controller controller(*setup.map, simulation.params(), home, hooks);
+  robot::Controller controller(*setup.map, robot::body_of(simulation.params()), home, hooks);
   controller.on_localised = [&](const behaviors::Lps& lps) {
     replanner.observe_pose(lps.pose().point(), controller.executor().cycle() + 1);
   };

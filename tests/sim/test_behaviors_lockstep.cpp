@@ -18,6 +18,7 @@
 #include "mail_activities.hpp"
 #include "mission/lockstep.hpp"
 #include "surveillance_activities.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 using namespace tino;
 using activity::Outcome;
@@ -47,7 +48,7 @@ Run run(sim::Simulation& simulation, activity::Activity activity, std::uint64_t 
     result.ended.push_back(fmt::format("{}{}", describe(entry), why.empty() ? "" : " - " + why));
   };
   const auto start = simulation.truth().pose;
-  robot::Controller controller(office_map(), simulation.params(), start, hooks);
+  robot::Controller controller(office_map(), robot::body_of(simulation.params()), start, hooks);
   controller.start(std::move(activity));
   // LockStep::run's loop, timing the controller's own work per cycle.
   double busy_us = 0;
@@ -60,7 +61,7 @@ Run run(sim::Simulation& simulation, activity::Activity activity, std::uint64_t 
     result.max_cycle_us = std::max(result.max_cycle_us, us);
     lockstep.command(motion);
     for (const auto gripper : controller.take_gripper_commands())
-      simulation.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(gripper), {}});
+      simulation.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(robot::to_pioneer(gripper)), {}});
     ++result.cycles;
   }
   lockstep.command({});
@@ -181,7 +182,7 @@ TEST_CASE("the surveillance plan for LightRoom10Off: back in Corridor1 when dark
 }
 
 TEST_CASE("the standard vocabulary makes DetectLight of a room and PickUp/PutDown of nothing, and refuses the rest with a reason") {
-  behaviors::Lps lps(office_map(), *pioneer::find_robot_params("pion1m"), {12500, 4500, 0});
+  behaviors::Lps lps(office_map(), robot::body_of(*pioneer::find_robot_params("pion1m")), {12500, 4500, 0});
   behaviors::FuzzyBlender blender;
   behaviors::VocabularyCatalogue catalogue(behaviors::standard_vocabulary(), lps, blender);
   const auto request = [](std::string name, std::vector<std::string> artifacts, bool sensing) {

@@ -10,6 +10,7 @@
 #include "behaviors/stereo_perception.hpp"
 #include "mission/lockstep.hpp"
 #include "robot/controller.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "sim_camera_support.hpp"
 
 namespace tino::test {
@@ -36,7 +37,7 @@ inline Sensed run(sim::Simulation& simulation, const std::string& behavior, cons
     if (!why.empty()) result.why = why;
   };
   const auto start = simulation.truth().pose;
-  robot::Controller controller(test::office(), simulation.params(), start, hooks);
+  robot::Controller controller(test::office(), robot::body_of(simulation.params()), start, hooks);
   std::optional<behaviors::StereoPerception> perception;
   if (source) {
     perception.emplace(std::move(source), sim::true_calibration(head));
@@ -45,7 +46,7 @@ inline Sensed run(sim::Simulation& simulation, const std::string& behavior, cons
   controller.start(sense(activity::Behavior{behavior, {artifact}}, "Sensed", result.open));
   while (controller.running() && result.cycles < 300) {
     const auto& state = lockstep.advance();
-    if (perception) perception->update(state.sip_count);
+    if (perception) perception->update(state.cycle);
     lockstep.command(controller.cycle(state));
     ++result.cycles;
   }
