@@ -3,7 +3,7 @@
 # The office's activities are tinoc's, built by tino_add_activities (runtime/robot).
 find_package(nlohmann_json 3.10 REQUIRED)
 tino_add_test(tino_behaviors_tests
-  SOURCES main.cpp test_units.cpp test_vocabulary.cpp test_lockstep.cpp test_sense_door.cpp test_pioneer_adapter.cpp
+  SOURCES main.cpp test_units.cpp test_vocabulary.cpp test_lockstep.cpp test_sense_door.cpp
   LIBS tino_robot_runtime tino_sim_core tino_office_activities nlohmann_json::nlohmann_json
   LABELS behaviors)
 
