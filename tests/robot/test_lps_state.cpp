@@ -65,7 +65,7 @@ TEST_CASE("LPS on a RobotState: odometry composes with the start, its unwrapped 
   CHECK(lps.obstacle_points().size() == 1);  // the echo of cycle 1, not a second one
 }
 
-TEST_CASE("LPS on a RobotState: stall cycles count in a row; velocity, photocell and gripper pass through") {
+TEST_CASE("LPS on a RobotState: stall cycles count in a row, velocity, photocell and gripper pass through") {
   behaviors::Lps lps(office(), body(), {15000, 8000, pi});
   auto s = state(1, {}, 900, true);
   s.stalled = true;
