@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
+
 namespace tino::behaviors {
 
 using executor::Progress;
 using executor::Tick;
-using pioneer::GripperCommand;
-using pioneer::GripperSwitches;
 
 namespace {
 
@@ -32,7 +32,7 @@ void GripperSequence::stop() noexcept {
 std::optional<Tick> GripperSequence::trouble() {
   ++steps_;
   if (!lps_.gripper()) return fail("the robot reports no gripper");
-  if (steps_ > tuning_.max_cycles) return fail(fmt::format("not done after {:.0f} s", tuning_.max_cycles * 0.1));
+  if (steps_ > tuning_.max_cycles) return fail(fmt::format("not done after {:.0f} s", geometry::cycles_to_seconds(tuning_.max_cycles)));
   return std::nullopt;
 }
 
@@ -64,7 +64,7 @@ Tick PickUp::step() {
       ++phase_;
       return {};
     case 1:
-      if (!command_until(GripperCommand::grip_close, paddles_shut)) return {};
+      if (!command_until(GripperCommand::close, paddles_shut)) return {};
       if (!switches().inner_beam) return fail("the paddles closed on nothing");
       ++phase_;
       return {};
@@ -90,7 +90,7 @@ Tick PutDown::step() {
       ++phase_;
       return {};
     case 2:
-      if (!command_until(GripperCommand::grip_open, paddles_opened)) return {};
+      if (!command_until(GripperCommand::open, paddles_opened)) return {};
       ++phase_;
       return {};
     default:

@@ -8,16 +8,18 @@
 #include <numbers>
 #include <string>
 
+#include "geometry/geometry.hpp"
 #include "map/map.hpp"
 #include "pioneer/command.hpp"
 #include "pioneer/robot_state.hpp"
 #include "robot/controller.hpp"
 #include "sim/simulation.hpp"
+#include "robot/pioneer_adapter.hpp"
 
 namespace tino::test {
 
 inline sim::Simulation office_simulation(const map::Map& map, sim::Scenario scenario, std::string subclass = "pion1m",
-                                         std::uint64_t seed = 7, std::optional<sim::Pose2> start = std::nullopt) {
+                                         std::uint64_t seed = 7, std::optional<geometry::Pose> start = std::nullopt) {
   sim::SimulationOptions options;
   options.seed = seed;
   options.start = start;
@@ -29,17 +31,19 @@ class LockStep {
   explicit LockStep(sim::Simulation& simulation)
       : simulation_(simulation), interpreter_(simulation.params()) {}
 
-  // One cycle of robot time; returns the state the controller sees.
-  const pioneer::RobotState& advance() {
+  // One cycle of robot time; returns the state the controller sees, as the
+  // robot loop makes it from the SIP.
+  const behaviors::RobotState& advance() {
     simulation_.advance_cycle();
     std::string why;
-    interpreter_.apply(simulation_.sip(), state_, why);
+    interpreter_.apply(simulation_.sip(), sip_state_, why);
+    state_ = robot::state_of(sip_state_);
     return state_;
   }
   void command(const behaviors::MotionCommand& command) {
     simulation_.command({static_cast<std::uint8_t>(pioneer::Command::vel), static_cast<int>(std::lround(command.vel_mm_s)), {}});
     simulation_.command({static_cast<std::uint8_t>(pioneer::Command::rvel),
-                         static_cast<int>(std::lround(command.rot_vel_rad_s * 180 / std::numbers::pi)), {}});
+                         static_cast<int>(std::lround(geometry::rad_to_deg(command.rot_vel_rad_s))), {}});
   }
   // Runs the controller until its activity ends or `max_cycles` pass; the number of cycles.
   std::uint64_t run(robot::Controller& controller, std::uint64_t max_cycles) {
@@ -47,7 +51,7 @@ class LockStep {
     while (controller.running() && cycles < max_cycles) {
       command(controller.cycle(advance()));
       for (const auto gripper : controller.take_gripper_commands())
-        simulation_.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(gripper), {}});
+        simulation_.command({static_cast<std::uint8_t>(pioneer::Command::gripper), static_cast<int>(robot::to_pioneer(gripper)), {}});
       ++cycles;
     }
     command({});
@@ -57,7 +61,8 @@ class LockStep {
  private:
   sim::Simulation& simulation_;
   pioneer::SipInterpreter interpreter_;
-  pioneer::RobotState state_;
+  pioneer::RobotState sip_state_;
+  behaviors::RobotState state_;
 };
 
 }  // namespace tino::test

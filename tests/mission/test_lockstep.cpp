@@ -7,8 +7,10 @@
 
 #include "activity/activity.hpp"
 #include "behaviors/artifacts.hpp"
+#include "geometry/geometry.hpp"
 #include "lockstep.hpp"
 #include "office_activities.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "support/office_map.hpp"
 
 using namespace tino;
@@ -23,12 +25,12 @@ struct Mission {
   std::vector<std::string> started;
   std::vector<std::string> ended;  // describe() of each entry with its reason
   std::uint64_t cycles = 0;
-  sim::Pose2 truth;
+  geometry::Pose truth;
   bool stalled = false;  // the simulator refused a step into a wall at some point
 };
 
 Mission run_lockstep(sim::Scenario scenario, activity::Activity activity, std::uint64_t max_cycles = 3000,
-                     std::optional<sim::Pose2> start = std::nullopt, std::uint64_t seed = 7) {
+                     std::optional<geometry::Pose> start = std::nullopt, std::uint64_t seed = 7) {
   auto simulation = test::office_simulation(office_map(), std::move(scenario), "pion1m", seed, start);
   test::LockStep lockstep(simulation);
   Mission mission;
@@ -36,9 +38,9 @@ Mission run_lockstep(sim::Scenario scenario, activity::Activity activity, std::u
   hooks.ended = [&](const activity::TraceEntry& entry, const std::string& why) {
     mission.ended.push_back(fmt::format("{}{} @{}", describe(entry), why.empty() ? "" : " - " + why, entry.ended));
   };
-  behaviors::Pose home = robot::home_pose(office_map());
+  geometry::Pose home = robot::home_pose(office_map());
   if (start) home = {start->x_mm, start->y_mm, start->th_rad};
-  robot::Controller controller(office_map(), simulation.params(), home, hooks);
+  robot::Controller controller(office_map(), robot::body_of(simulation.params()), home, hooks);
   controller.start(std::move(activity));
   mission.cycles = lockstep.run(controller, max_cycles);
   mission.outcome = controller.executor().outcome();
@@ -49,7 +51,7 @@ Mission run_lockstep(sim::Scenario scenario, activity::Activity activity, std::u
   return mission;
 }
 
-bool inside(const map::Room& room, const sim::Pose2& pose, double margin) {
+bool inside(const map::Room& room, const geometry::Pose& pose, double margin) {
   return pose.x_mm > room.min.x + margin && pose.x_mm < room.max.x - margin && pose.y_mm > room.min.y + margin &&
          pose.y_mm < room.max.y - margin;
 }
@@ -78,7 +80,7 @@ TEST_CASE("lock-step: the office plan reaches Room12 in each world where a door 
     CHECK(mission.outcome == Outcome::succeeded);
     CHECK(mission.started == world.branch);
     CHECK(inside(room12, mission.truth, 300));
-    MESSAGE(fmt::format("{} cycles ({:.1f} s robot time), ends at ({:.0f}, {:.0f})", mission.cycles, mission.cycles * 0.1,
+    MESSAGE(fmt::format("{} cycles ({:.1f} s robot time), ends at ({:.0f}, {:.0f})", mission.cycles, geometry::cycles_to_seconds(mission.cycles),
                         mission.truth.x_mm, mission.truth.y_mm));
   }
 }
@@ -169,7 +171,7 @@ TEST_CASE("lock-step: EnterDoor fails on a closed door, in front of it, without 
 }
 
 TEST_CASE("lock-step: ExitDoor out of Room12, along Corridor1, EnterDoor into Room11") {
-  const auto mission = run_lockstep({}, room12_to_room11(), 3000, sim::Pose2{12450, 5000, std::numbers::pi / 2});
+  const auto mission = run_lockstep({}, room12_to_room11(), 3000, geometry::Pose{12450, 5000, std::numbers::pi / 2});
   for (const auto& line : mission.ended) MESSAGE(line);
   CHECK(mission.outcome == Outcome::succeeded);
   CHECK(inside(*office_map().find_room("Room11"), mission.truth, 300));
@@ -206,7 +208,7 @@ TEST_CASE("lock-step: a blocked corridor makes FollowCorridor give up instead of
 TEST_CASE("lock-step: a timeout stops the behavior and the robot with it") {
   auto simulation = test::office_simulation(office_map(), {});
   test::LockStep lockstep(simulation);
-  robot::Controller controller(office_map(), simulation.params(), robot::home_pose(office_map()));
+  robot::Controller controller(office_map(), robot::body_of(simulation.params()), robot::home_pose(office_map()));
   Outcome seen = Outcome::stopped;
   controller.start(follow_with_timeout(seen));
   const auto cycles = lockstep.run(controller, 1000);
@@ -230,7 +232,7 @@ TEST_CASE("lock-step: odometry off by a few percent (distance and turn) still ta
     options.odometry_turn_error = turn_error;
     sim::Simulation simulation(sim::World(office_map()), *pioneer::find_robot_params("pion1m"), scenario, options);
     test::LockStep lockstep(simulation);
-    robot::Controller controller(office_map(), simulation.params(), robot::home_pose(office_map()));
+    robot::Controller controller(office_map(), robot::body_of(simulation.params()), robot::home_pose(office_map()));
     controller.localiser().set_enabled(false);  // dead reckoning alone (tests/localisation: with it)
     controller.start(generated::office::COND_PLAN_FOR_Room12());
     lockstep.run(controller, 3000);

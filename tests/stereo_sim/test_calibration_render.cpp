@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "geometry/geometry.hpp"
 #include "sim_camera_support.hpp"
 #include "stereo/head_pose.hpp"
 #include "stereo/multires.hpp"
@@ -26,7 +27,7 @@ constexpr double kDeg = std::numbers::pi / 180;
 
 // Views along the office's corridors (lit: the rooms are dark by default), at
 // its doors and corners, so that lines cross every part of the image.
-const std::vector<sim::Pose2> kViews = {
+const std::vector<geometry::Pose> kViews = {
     {7000, 8000, 10 * kDeg},  {15000, 7600, 160 * kDeg},  {6400, 7200, -70 * kDeg}, {12000, 8500, -60 * kDeg},
     {9000, 7400, 30 * kDeg},  {14000, 8600, -150 * kDeg}, {6000, 2000, 60 * kDeg},  {11000, 1400, 170 * kDeg},
     {8000, 600, 20 * kDeg},   {5600, 5000, -100 * kDeg},
@@ -92,7 +93,7 @@ TEST_CASE("rendered office views: the building's lines are straight through the 
 TEST_CASE("the head's height and tilt come back from the floor of a rendered pair") {
   struct Case {
     double height_m, tilt_deg;
-    sim::Pose2 pose;
+    geometry::Pose pose;
   };
   for (const Case& k : {Case{0.60, 0.0, {7000, 8000, 0}}, Case{0.55, 4.0, {7000, 8000, 5 * kDeg}},
                         Case{0.80, 8.0, {6000, 2000, 90 * kDeg}}}) {
