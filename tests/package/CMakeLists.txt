@@ -7,7 +7,7 @@ tino_add_test(tino_package_tests
   LIBS tino_sim_core nlohmann_json::nlohmann_json fmt::fmt
   LABELS package mission)
 # `cmake --install` needs every installed target built.
-add_dependencies(tino_package_tests tinoc tino-sim tino-drive tino-robot)
+add_dependencies(tino_package_tests tinoc tino-sim tino-drive tino-robot tino-stereo tino_stereo_calib)
 # The example is built the way this tree was: same compiler and launcher, and
 # the sanitizers when this tree has them (its libraries need their runtime).
 set(package_flags "")

@@ -23,14 +23,15 @@
 using namespace tino;
 
 namespace {
-constexpr double kDeg = std::numbers::pi / 180;
+using geometry::deg_to_rad;
+using geometry::rad_to_deg;
 
 // Views along the office's corridors (lit: the rooms are dark by default), at
 // its doors and corners, so that lines cross every part of the image.
 const std::vector<geometry::Pose> kViews = {
-    {7000, 8000, 10 * kDeg},  {15000, 7600, 160 * kDeg},  {6400, 7200, -70 * kDeg}, {12000, 8500, -60 * kDeg},
-    {9000, 7400, 30 * kDeg},  {14000, 8600, -150 * kDeg}, {6000, 2000, 60 * kDeg},  {11000, 1400, 170 * kDeg},
-    {8000, 600, 20 * kDeg},   {5600, 5000, -100 * kDeg},
+    {7000, 8000, deg_to_rad(10)},  {15000, 7600, deg_to_rad(160)},  {6400, 7200, deg_to_rad(-70)}, {12000, 8500, deg_to_rad(-60)},
+    {9000, 7400, deg_to_rad(30)},  {14000, 8600, deg_to_rad(-150)}, {6000, 2000, deg_to_rad(60)},  {11000, 1400, deg_to_rad(170)},
+    {8000, 600, deg_to_rad(20)},   {5600, 5000, deg_to_rad(-100)},
 };
 
 // Settings for 320x240 views of textured walls: the Canny thresholds keep the
@@ -95,12 +96,12 @@ TEST_CASE("the head's height and tilt come back from the floor of a rendered pai
     double height_m, tilt_deg;
     geometry::Pose pose;
   };
-  for (const Case& k : {Case{0.60, 0.0, {7000, 8000, 0}}, Case{0.55, 4.0, {7000, 8000, 5 * kDeg}},
-                        Case{0.80, 8.0, {6000, 2000, 90 * kDeg}}}) {
+  for (const Case& k : {Case{0.60, 0.0, {7000, 8000, 0}}, Case{0.55, 4.0, {7000, 8000, deg_to_rad(5)}},
+                        Case{0.80, 8.0, {6000, 2000, deg_to_rad(90)}}}) {
     sim::StereoHeadGeometry head;
     head.height = 240;
     head.height_m = k.height_m;
-    head.tilt_rad = k.tilt_deg * kDeg;
+    head.tilt_rad = deg_to_rad(k.tilt_deg);
     sim::StereoCamera camera(head);
     sim::Simulation simulation = test::office_at(k.pose);
     const auto frame = camera.render(simulation.world(), simulation.truth().pose, 0);
@@ -112,9 +113,9 @@ TEST_CASE("the head's height and tilt come back from the floor of a rendered pai
     REQUIRE(pose);
     MESSAGE(fmt::format("head {:.2f} m, tilt {:.1f} deg: found {:.3f} m ({:+.1f}%), tilt {:.2f} deg, from {} floor pixels",
                         k.height_m, k.tilt_deg, pose->height_m, 100 * (pose->height_m / k.height_m - 1),
-                        pose->tilt_rad / kDeg, pose->floor_pixels));
+                        rad_to_deg(pose->tilt_rad), pose->floor_pixels));
     CHECK(std::abs(pose->height_m - k.height_m) <= 0.03 * k.height_m);
-    CHECK(std::abs(pose->tilt_rad / kDeg - k.tilt_deg) <= 0.5);
+    CHECK(std::abs(rad_to_deg(pose->tilt_rad) - k.tilt_deg) <= 0.5);
   }
 }
 
