@@ -51,13 +51,15 @@ bool visible(map::Point sensor, map::Point where, const MapWall& target, const s
 }  // namespace
 
 Localiser::Localiser(const map::Map& map, LocaliserOptions options)
-    : walls_(map), options_(options), relocaliser_(options.relocaliser) {}
+    : walls_(map), ends_(walls_), options_(options), relocaliser_(options.relocaliser), along_(options.along) {}
 
 void Localiser::set_enabled(bool on) {
   if (on && !options_.enabled) {
     filter_.reset();
     echoes_.clear();
     relocaliser_ = Relocaliser(options_.relocaliser);
+    edge_tracker_ = {};
+    along_ = AlongRecovery(options_.along);
   }
   options_.enabled = on;
 }
@@ -85,6 +87,7 @@ behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
 
   const behaviors::Pose before_echoes = filter_->pose();
   if (options_.echo_updates) correct_from_echoes(lps);
+  if (options_.edges.enabled) correct_from_edges(lps);
   if (relocaliser_.options().enabled) {
     std::vector<RecentEcho> fresh;
     for (const auto& sonar : lps.sonars())
@@ -167,6 +170,56 @@ void Localiser::correct_from_echoes(const behaviors::Lps& lps) {
     ++last_step_.echoes_used;
     ++corrections_;
   }
+}
+
+void Localiser::correct_from_edges(const behaviors::Lps& lps) {
+  const auto crossings = edge_tracker_.update(lps, options_.edges);
+  const geometry::Pose odometry{lps.odometry().x_mm, lps.odometry().y_mm, lps.odometry().th_rad};
+  for (const auto& crossing : crossings) {
+    const behaviors::Pose pose = filter_->pose();
+    const double distance_scale = filter_->state()(3), turn_scale = filter_->state()(4);
+    const auto fit_at = [&](const WallEnd& end) {
+      return [&](const behaviors::Pose& at) -> std::optional<double> {
+        const auto fit = crossing_fit({at.x_mm, at.y_mm, at.th_rad}, odometry, distance_scale, turn_scale, crossing, end,
+                                      options_.edges);
+        if (!fit) return std::nullopt;
+        return fit->outside_mm;
+      };
+    };
+    // The end whose fit is best; another end elsewhere also in the gate makes it ambiguous.
+    std::optional<RangeInnovation> best;
+    const WallEnd* best_end = nullptr;
+    bool ambiguous = false;
+    for (const auto* end : ends_.near({pose.x_mm, pose.y_mm}, max_range_mm_ + 1000)) {
+      const auto fit = crossing_fit({pose.x_mm, pose.y_mm, pose.th_rad}, odometry, distance_scale, turn_scale, crossing,
+                                    *end, options_.edges);
+      if (!fit) continue;
+      auto innovation = filter_->innovation(fit_at(*end), 0.0, fit->variance_mm2);
+      if (!innovation || innovation->mahalanobis2 > options_.edges.gate_mahalanobis2) continue;
+      if (best_end && std::hypot(end->at.x - best_end->at.x, end->at.y - best_end->at.y) > options_.edges.ambiguity_mm)
+        ambiguous = true;
+      if (!best || innovation->mahalanobis2 < best->mahalanobis2) best = innovation, best_end = end;
+    }
+    if (!best || ambiguous) {
+      ++last_step_.edges_rejected;
+      along_.rejected(crossing, lps.cycle());
+      continue;
+    }
+    filter_->correct(*best);
+    ++last_step_.edges_used;
+    ++edge_corrections_;
+  }
+  if (crossings.empty() || !options_.along.enabled) return;
+  const behaviors::Pose pose = filter_->pose();
+  const auto by = along_.shift(ends_, {pose.x_mm, pose.y_mm, pose.th_rad}, odometry, filter_->state()(3),
+                               filter_->state()(4), options_.edges, max_range_mm_, lps.cycle());
+  if (!by) return;
+  // What the shift is known to: its sigma along the heading, added to the position's covariance.
+  const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad), sigma = options_.along.sigma_after_mm;
+  Eigen::Matrix2d added;
+  added << c * c, c * s, c * s, s * s;
+  filter_->shift_pose({by->x, by->y}, added * sigma * sigma);
+  last_step_.shifted = map::Point{by->x, by->y};
 }
 
 void Localiser::relocalise(std::uint64_t cycle) {

@@ -16,9 +16,12 @@
 #include <optional>
 
 #include "behaviors/lps.hpp"
+#include "localisation/along_recovery.hpp"
+#include "localisation/edge_crossings.hpp"
 #include "localisation/map_walls.hpp"
 #include "localisation/pose_filter.hpp"
 #include "localisation/relocaliser.hpp"
+#include "localisation/wall_ends.hpp"
 #include "localisation/wall_extraction.hpp"
 #include "map/map.hpp"
 
@@ -48,6 +51,11 @@ struct LocaliserOptions {
   double gate_mahalanobis2 = 9.21;      // chi-square, 2 degrees of freedom, 99%
   ExtractionOptions extraction;
 
+  // A beam's edge crossing a wall's end: the along-corridor observation (edge_crossings.hpp).
+  EdgeOptions edges;
+  // A jump along a corridor, from crossings the filter rejected (along_recovery.hpp).
+  AlongRecoveryOptions along;
+
   FilterOptions filter;
   // Recovery when the estimate is lost (relocaliser.hpp).
   RelocaliserOptions relocaliser;
@@ -60,6 +68,9 @@ struct LocaliserStep {
   int walls_rejected = 0;   // outside every gate, or ambiguous
   int echoes_used = 0;
   int echoes_rejected = 0;  // no wall in the beam at that range, or outside the gate
+  int edges_used = 0;       // a beam's edge crossing a wall's end, matched to the map's
+  int edges_rejected = 0;   // no wall end fits it, or two do
+  std::optional<map::Point> shifted;  // the along-corridor recovery moved the estimate by this
   bool searched = false;    // the estimate looked lost: poses around it were scored
   std::optional<Relocalisation> relocalised;  // the search's pose, when the filter was reset to it
 };
@@ -82,6 +93,8 @@ class Localiser {
   const LocaliserStep& last_step() const { return last_step_; }
   std::uint64_t corrections() const { return corrections_; }
   const Relocaliser& relocaliser() const { return relocaliser_; }
+  const AlongRecovery& along_recovery() const { return along_; }
+  std::uint64_t edge_corrections() const { return edge_corrections_; }
 
  private:
   struct Echo {
@@ -91,11 +104,13 @@ class Localiser {
   void remember_echoes(const behaviors::Lps& lps);
   void correct_from_walls(std::uint64_t cycle);
   void correct_from_echoes(const behaviors::Lps& lps);
+  void correct_from_edges(const behaviors::Lps& lps);
   void relocalise(std::uint64_t cycle);
   // The rigid motion from the estimate `before` to the current one, applied to the echoes.
   void move_echoes(const behaviors::Pose& before);
 
   WallMap walls_;
+  WallEnds ends_;
   LocaliserOptions options_;
   std::optional<PoseFilter> filter_;
   behaviors::Pose last_odometry_;
@@ -103,8 +118,10 @@ class Localiser {
   double travel_since_extraction_mm_ = 0, turn_since_extraction_rad_ = 0;
   std::uint64_t last_extraction_ = 0;
   Relocaliser relocaliser_;
+  EdgeTracker edge_tracker_;
+  AlongRecovery along_;
   LocaliserStep last_step_;
-  std::uint64_t corrections_ = 0;
+  std::uint64_t corrections_ = 0, edge_corrections_ = 0;
   double max_range_mm_ = 5000;
 };
 

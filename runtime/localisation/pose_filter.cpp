@@ -104,6 +104,36 @@ std::optional<RangeInnovation> PoseFilter::innovation(const SonarReading& readin
   return result;
 }
 
+std::optional<RangeInnovation> PoseFilter::innovation(
+    const std::function<std::optional<double>(const behaviors::Pose&)>& predict, double observed, double noise) const {
+  const behaviors::Pose at = pose();
+  const auto predicted = predict(at);
+  if (!predicted) return std::nullopt;
+  constexpr double kStepMm = 1, kStepRad = 1e-3;
+  RangeInnovation result;
+  result.jacobian.setZero();
+  const std::array<std::pair<int, double>, 3> steps{{{0, kStepMm}, {1, kStepMm}, {2, kStepRad}}};
+  for (const auto& [index, step] : steps) {
+    double plus[3] = {at.x_mm, at.y_mm, at.th_rad}, minus[3] = {at.x_mm, at.y_mm, at.th_rad};
+    plus[index] += step;
+    minus[index] -= step;
+    const auto up = predict({plus[0], plus[1], plus[2]}), down = predict({minus[0], minus[1], minus[2]});
+    if (!up || !down) return std::nullopt;
+    result.jacobian(0, index) = (*up - *down) / (2 * step);
+  }
+  result.innovation(0) = observed - *predicted;
+  result.covariance = result.jacobian * covariance_ * result.jacobian.transpose();
+  result.covariance(0, 0) += noise;
+  result.mahalanobis2 = result.innovation(0) * result.innovation(0) / result.covariance(0, 0);
+  return result;
+}
+
+void PoseFilter::shift_pose(map::Point by, const Eigen::Matrix2d& added) {
+  state_(0) += by.x;
+  state_(1) += by.y;
+  covariance_.topLeftCorner<2, 2>() += added;
+}
+
 void PoseFilter::reset_pose(behaviors::Pose pose, const Eigen::Matrix3d& covariance) {
   state_(0) = pose.x_mm;
   state_(1) = pose.y_mm;

@@ -6,6 +6,7 @@
 // Pioneer, so the filter learns them: after a few corrected turns, a turn of
 // the wheels is turned into the right angle before any wall is seen again.
 
+#include <functional>
 #include <optional>
 
 #include <Eigen/Core>
@@ -64,8 +65,16 @@ class PoseFilter {
   // `noise`; nothing when the wall is not in the beam.
   std::optional<RangeInnovation> innovation(const SonarReading& reading, double half_width_rad, double noise,
                                             const map::Segment& wall) const;
+  // A measurement `observed` of any function of the pose (its Jacobian by
+  // central differences), with variance `noise`; nothing when `predict` has
+  // no value at the estimate or next to it.
+  std::optional<RangeInnovation> innovation(const std::function<std::optional<double>(const behaviors::Pose&)>& predict,
+                                            double observed, double noise) const;
   template <int N>
   void correct(const Innovation<N>& innovation);
+  // The pose moved by `by` (map frame) with `added` to its position's
+  // covariance: a correction found outside the filter (along_recovery.hpp).
+  void shift_pose(map::Point by, const Eigen::Matrix2d& added);
   // A relocalisation: the pose is `pose` with `covariance` (x, y, theta) and
   // independent of the odometry scales, which keep what they have learnt.
   void reset_pose(behaviors::Pose pose, const Eigen::Matrix3d& covariance);

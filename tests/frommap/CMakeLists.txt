@@ -25,7 +25,9 @@ add_custom_command(
   DEPENDS tinoc ${ring_map}
   COMMENT "tinoc --from-map: the KB of the 100-room ring"
   VERBATIM)
-tino_add_activities(ring100_activities KB ${ring_kb} TASKS Corridor28:Room100 WEAK OPTIONS --map ${ring_map})
+# Corridor28:Room100 is COND_PLAN_FOR_Room100; Corridor1:Room100, the whole
+# top row from the map's RobotHome, COND_PLAN_FOR_Room100_2.
+tino_add_activities(ring100_activities KB ${ring_kb} TASKS Corridor28:Room100 Corridor1:Room100 WEAK OPTIONS --map ${ring_map})
 tino_add_robot(ring100-robot ACTIVITIES ring100_activities DEFAULT_MAP ${ring_map})
 
 # The ring's plan in lock-step with the simulator, its cycles timed (the
@@ -35,7 +37,7 @@ target_include_directories(tino_ring_lockstep PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
 target_link_libraries(tino_ring_lockstep PUBLIC ring100_activities tino_robot_runtime tino_sim_core)
 
 tino_add_test(test_frommap_robot
-  SOURCES test_ring_robot.cpp test_big_maps.cpp main.cpp
+  SOURCES test_ring_robot.cpp test_ring_home.cpp test_big_maps.cpp main.cpp
   LIBS tino_ring_lockstep tino_bench_generator fmt::fmt
   LABELS mission frommap)
 add_dependencies(test_frommap_robot ring100-robot)

@@ -28,16 +28,16 @@ double wall_us() {
 
 }  // namespace
 
-CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::string>& closed_doors, std::size_t max_cycles) {
+CycleCosts run_ring_lockstep(const map::Map& ring100, const RingRun& run) {
   sim::Scenario scenario;
-  for (const auto& door : closed_doors) scenario.doors.push_back({door, false});
-  auto simulation = office_simulation(ring100, scenario, "pion1m", 11, kRingStart);
+  for (const auto& door : run.closed_doors) scenario.doors.push_back({door, false});
+  auto simulation = office_simulation(ring100, scenario, "pion1m", 11, run.start);
   pioneer::SipInterpreter interpreter(simulation.params());
   pioneer::RobotState state;
-  robot::Controller controller(ring100, simulation.params(), {kRingStart.x_mm, kRingStart.y_mm, kRingStart.th_rad});
-  controller.start(*generated::ring100::activities().make("COND_PLAN_FOR_Room100"));
+  robot::Controller controller(ring100, simulation.params(), {run.start.x_mm, run.start.y_mm, run.start.th_rad});
+  controller.start(*generated::ring100::activities().make(run.activity));
   CycleCosts costs;
-  while (controller.running() && costs.controller_wall_us.size() < max_cycles) {
+  while (controller.running() && costs.controller_wall_us.size() < run.max_cycles) {
     const double wall0 = wall_us(), cpu0 = thread_cpu_us();
     simulation.advance_cycle();
     const pioneer::RawSip sip = simulation.sip();  // the sonar's rays are cast here
@@ -54,8 +54,14 @@ CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::str
     simulation.command({static_cast<std::uint8_t>(pioneer::Command::vel), static_cast<int>(std::lround(command.vel_mm_s)), {}});
     simulation.command({static_cast<std::uint8_t>(pioneer::Command::rvel),
                         static_cast<int>(std::lround(command.rot_vel_rad_s * 180 / std::numbers::pi)), {}});
+    const auto& truth = simulation.truth().pose;
+    const auto estimate = controller.lps().pose();
+    costs.worst_error_mm = std::max(costs.worst_error_mm, std::hypot(truth.x_mm - estimate.x_mm, truth.y_mm - estimate.y_mm));
   }
   costs.outcome = controller.executor().outcome();
+  costs.truth_end = simulation.truth().pose;
+  costs.edge_corrections = controller.localiser().edge_corrections();
+  costs.along_shifts = controller.localiser().along_recovery().shifts();
   return costs;
 }
 

@@ -17,15 +17,32 @@ namespace tino::test {
 // Where the plan starts: the middle of Corridor28, facing along the row.
 inline constexpr sim::Pose2 kRingStart{139500, 13000, 0};
 
-// Per cycle, microseconds.
+// The map's RobotHome, in Corridor1 at the top row's far end: from there the
+// plan drives the whole 170 m row (the second task of ring100_activities).
+inline constexpr sim::Pose2 kRingHome{4500, 13000, 0};
+
+// Per cycle, microseconds; and the estimate against the simulator's truth.
 struct CycleCosts {
   std::vector<double> simulator_wall_us, simulator_cpu_us;
   std::vector<double> controller_wall_us, controller_cpu_us;
   activity::Outcome outcome = activity::Outcome::stopped;
+  double worst_error_mm = 0;  // |estimate - truth|, the worst cycle
+  sim::Pose2 truth_end;
+  std::uint64_t edge_corrections = 0, along_shifts = 0;
 };
 
-CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::string>& closed_doors,
-                             std::size_t max_cycles = 4000);
+struct RingRun {
+  std::vector<std::string> closed_doors;
+  std::string activity = "COND_PLAN_FOR_Room100";  // from Corridor28
+  sim::Pose2 start = kRingStart;
+  std::size_t max_cycles = 4000;
+};
+
+CycleCosts run_ring_lockstep(const map::Map& ring100, const RingRun& run);
+inline CycleCosts run_ring_lockstep(const map::Map& ring100, const std::vector<std::string>& closed_doors,
+                                    std::size_t max_cycles = 4000) {
+  return run_ring_lockstep(ring100, RingRun{closed_doors, "COND_PLAN_FOR_Room100", kRingStart, max_cycles});
+}
 
 struct CostSummary {
   double mean = 0, median = 0, p99 = 0, max = 0;
