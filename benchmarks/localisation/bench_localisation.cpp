@@ -3,18 +3,25 @@
 // localisation. Prints the localisation step's cost per cycle and the whole
 // control cycle's (median, p95, max; CPU time of the thread, and the cycle's
 // wall time, which on a shared machine includes being preempted), the worst
-// error against the simulator's truth, and with --svg writes the
+// error against the simulator's truth, the relocaliser's search (at once,
+// and spread over cycles at its budget of poses per cycle), and with --svg writes the
 // error-over-time plot: docs/localisation-error.svg is
 //   bench_localisation --odometry-error -0.05 --odometry-turn-error -0.05 --svg docs/localisation-error.svg
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <numbers>
 
 #include "error_plot.hpp"
+#include "localisation/beam_model.hpp"
+#include "localisation/map_walls.hpp"
+#include "localisation/relocaliser.hpp"
 #include "patrol.hpp"
 
 namespace {
@@ -39,6 +46,63 @@ Spread spread(std::vector<std::chrono::nanoseconds> times) {
   return {at(0.5), at(0.95), at(1.0), at_max, over};
 }
 
+std::chrono::nanoseconds thread_cpu() {
+  timespec now{};
+  ::clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return std::chrono::seconds(now.tv_sec) + std::chrono::nanoseconds(now.tv_nsec);
+}
+
+// Echoes of seven sonars at three poses 100 mm apart along Room12, as the
+// last 1.5 s of a drive would leave them (in the frame of the last pose):
+// about the 50 echoes of a search in the disturbed missions.
+std::vector<localisation::RecentEcho> room12_echoes(const localisation::WallMap& walls, const behaviors::Pose& truth) {
+  constexpr double kDeg = std::numbers::pi / 180;
+  std::vector<localisation::RecentEcho> echoes;
+  for (int back = 0; back < 3; ++back) {
+    for (const double heading_deg : {90.0, 30.0, 15.0, 0.0, -15.0, -30.0, -90.0}) {
+      const double axis = heading_deg * kDeg;
+      const map::Point sensor{100.0 * std::cos(axis) - 100.0 * back, 100.0 * std::sin(axis)};
+      const double c = std::cos(truth.th_rad), s = std::sin(truth.th_rad);
+      const map::Point at{truth.x_mm + c * sensor.x - s * sensor.y, truth.y_mm + s * sensor.x + c * sensor.y};
+      double range = std::numeric_limits<double>::infinity();
+      for (const auto& wall : walls.walls()) {
+        if (wall.door) continue;
+        if (const auto seen = localisation::expected_return(at, truth.th_rad + axis, 0.22, wall.segment))
+          range = std::min(range, seen->range_mm);
+      }
+      if (range < 5000) echoes.push_back({sensor, axis, range});
+    }
+  }
+  return echoes;
+}
+
+void print_relocaliser_cost() {
+  const localisation::WallMap walls(test::office_map());
+  const behaviors::Pose truth{12000, 4000, 0.5}, estimate{12700, 4700, 0.25};
+  const auto echoes = room12_echoes(walls, truth);
+  localisation::Relocaliser at_once;
+  (void)at_once.search(walls, estimate, echoes);  // builds the distance field: not the search's cost
+  const auto began = thread_cpu();
+  const auto found = at_once.search(walls, estimate, echoes);
+  const double whole_ms = std::chrono::duration<double, std::milli>(thread_cpu() - began).count();
+
+  localisation::Relocaliser spread_out;
+  (void)spread_out.search(walls, estimate, echoes);
+  spread_out.begin_search(walls, estimate, echoes);
+  std::vector<std::chrono::nanoseconds> steps;
+  while (spread_out.searching()) {
+    const auto before = thread_cpu();
+    (void)spread_out.search_step(spread_out.options().poses_per_cycle);
+    steps.push_back(thread_cpu() - before);
+  }
+  const Spread step = spread(steps);
+  fmt::print("relocaliser search, {} echoes, {} poses{}:\n", echoes.size(), found ? found->candidates : 0,
+             found ? "" : " (found nothing)");
+  fmt::print("  at once: {:.1f} ms of CPU in one cycle\n", whole_ms);
+  fmt::print("  spread over {} cycles at {} poses a cycle: median {:.0f} us, max {:.0f} us a cycle (cycle {}), {} over 1 ms\n",
+             steps.size(), spread_out.options().poses_per_cycle, step.median_us, step.max_us, step.at_max, step.over_1ms);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -58,6 +122,8 @@ int main(int argc, char** argv) {
   app.add_option("--echo-updates", options.echo_updates, "correct from each echo")->capture_default_str();
   app.add_option("--segment-updates", options.segment_updates, "correct from wall segments")->capture_default_str();
   CLI11_PARSE(app, argc, argv);
+
+  print_relocaliser_cost();
 
   constexpr double kDeg = 180 / std::numbers::pi;
   std::vector<test::PatrolRun> runs;

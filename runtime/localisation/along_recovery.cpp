@@ -6,17 +6,19 @@
 
 namespace tino::localisation {
 
-void AlongRecovery::rejected(const EdgeCrossing& crossing, std::uint64_t cycle) {
+bool AlongRecovery::rejected(const EdgeCrossing& crossing, std::uint64_t cycle) {
   // Turning on the spot sweeps the lobe's edges across every end in reach: only
   // a crossing made driving says where the robot is along its way.
   const double turn = std::abs(geometry::normalise_angle(crossing.after.th_rad - crossing.before.th_rad));
-  if (options_.enabled && turn < options_.max_turn_rad) kept_.push_back({crossing, cycle});
+  // A far wall's crossing is weak evidence and costs as much to try.
+  if (!options_.enabled || turn > options_.max_turn_rad || crossing.wall_range_mm > options_.max_wall_range_mm) return false;
+  kept_.push_back({crossing, cycle});
+  return true;
 }
 
 std::optional<geometry::Point> AlongRecovery::shift(const WallEnds& ends, const geometry::Pose& now,
                                                     const geometry::Pose& odometry_now, double distance_scale,
-                                                    double turn_scale, const EdgeOptions& edges, double range_mm,
-                                                    std::uint64_t cycle) {
+                                                    double turn_scale, const EdgeOptions& edges, std::uint64_t cycle) {
   while (!kept_.empty() && kept_.front().cycle + options_.keep_cycles <= cycle) kept_.pop_front();
   // A shift along the heading means something only for crossings made on a
   // straight run to here: one made before a turn is dropped.
@@ -29,26 +31,30 @@ std::optional<geometry::Point> AlongRecovery::shift(const WallEnds& ends, const 
     return geometry::Pose{now.x_mm + by * heading.x, now.y_mm + by * heading.y, now.th_rad};
   };
 
-  // Each kept crossing against each end near its way: the shift that puts the
-  // end on the lobe's edge (the fit is close to linear in the shift).
+  // Each kept crossing against each end near where it was made.
   struct Candidate {
     std::size_t crossing;
     double shift_mm;
   };
   std::vector<Candidate> candidates;
-  const auto nearby = ends.near({now.x_mm, now.y_mm}, range_mm + options_.max_shift_mm + 5000);
   constexpr double kProbeMm = 100;
   for (std::size_t i = 0; i < kept_.size(); ++i) {
     const auto& crossing = kept_[i].crossing;
-    for (const auto* end : nearby) {
-      const auto at0 = crossing_fit(now, odometry_now, distance_scale, turn_scale, crossing, *end, edges);
-      const auto at1 = crossing_fit(moved(kProbeMm), odometry_now, distance_scale, turn_scale, crossing, *end, edges);
-      if (!at0 || !at1 || at1->outside_mm == at0->outside_mm) continue;
-      const double by = -at0->outside_mm * kProbeMm / (at1->outside_mm - at0->outside_mm);
-      if (std::abs(by) > options_.max_shift_mm) continue;
-      const auto there = crossing_fit(moved(by), odometry_now, distance_scale, turn_scale, crossing, *end, edges);
-      if (!there || std::abs(there->outside_mm) > options_.fit_sigmas * std::sqrt(there->variance_mm2)) continue;
-      candidates.push_back({i, by});
+    const geometry::Pose then = pose_at(now, odometry_now, crossing.after, distance_scale, turn_scale);
+    for (const auto* end : ends.near({then.x_mm, then.y_mm}, crossing.wall_range_mm + 500 + options_.max_shift_mm)) {
+      // The shift that puts the end on either edge of the lobe (a translation
+      // moves the end linearly across an edge ray), then the fit checked there.
+      for (const int side : {1, -1}) {
+        const double here = outside_mm(now, odometry_now, distance_scale, turn_scale, crossing, *end, edges.beam_half_width_rad, side);
+        const double there = outside_mm(moved(kProbeMm), odometry_now, distance_scale, turn_scale, crossing, *end,
+                                        edges.beam_half_width_rad, side);
+        if (here == there) continue;
+        const double by = -here * kProbeMm / (there - here);
+        if (std::abs(by) > options_.max_shift_mm) continue;
+        const auto fit = crossing_fit(moved(by), odometry_now, distance_scale, turn_scale, crossing, *end, edges);
+        if (!fit || std::abs(fit->outside_mm) > options_.fit_sigmas * std::sqrt(fit->variance_mm2)) continue;
+        candidates.push_back({i, by});
+      }
     }
   }
   // The support of a shift: how many distinct crossings fit after it.

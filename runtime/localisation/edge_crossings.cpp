@@ -71,21 +71,42 @@ geometry::Pose pose_at(const geometry::Pose& now, const geometry::Pose& odometry
   return {now.x_mm + c * lx - s * ly, now.y_mm + s * lx + c * ly, geometry::normalise_angle(now.th_rad + turn)};
 }
 
+namespace {
+
+struct CrossingViews {
+  EdgeView then, later;
+};
+
+// `side` 0: the edge nearer the end, seen from midway.
+CrossingViews views(const geometry::Pose& now, const geometry::Pose& odometry_now, double distance_scale, double turn_scale,
+                    const EdgeCrossing& crossing, const WallEnd& end, double half_width_rad, int side) {
+  const geometry::Pose before = pose_at(now, odometry_now, crossing.before, distance_scale, turn_scale);
+  const geometry::Pose after = pose_at(now, odometry_now, crossing.after, distance_scale, turn_scale);
+  if (side == 0) {
+    const geometry::Pose mid{(before.x_mm + after.x_mm) / 2, (before.y_mm + after.y_mm) / 2,
+                             before.th_rad + geometry::normalise_angle(after.th_rad - before.th_rad) / 2};
+    const double c = std::cos(mid.th_rad), s = std::sin(mid.th_rad);
+    const double sx = mid.x_mm + c * crossing.sensor.x - s * crossing.sensor.y;
+    const double sy = mid.y_mm + s * crossing.sensor.x + c * crossing.sensor.y;
+    const double bearing = geometry::normalise_angle(std::atan2(end.at.y - sy, end.at.x - sx) - mid.th_rad - crossing.axis_rad);
+    side = bearing >= 0 ? 1 : -1;
+  }
+  return {view(before, crossing.sensor, crossing.axis_rad, side, half_width_rad, end),
+          view(after, crossing.sensor, crossing.axis_rad, side, half_width_rad, end)};
+}
+
+}  // namespace
+
+double outside_mm(const geometry::Pose& now, const geometry::Pose& odometry_now, double distance_scale, double turn_scale,
+                  const EdgeCrossing& crossing, const WallEnd& end, double half_width_rad, int side) {
+  const auto [then, later] = views(now, odometry_now, distance_scale, turn_scale, crossing, end, half_width_rad, side);
+  return (then.outside_mm + later.outside_mm) / 2;
+}
+
 std::optional<CrossingFit> crossing_fit(const geometry::Pose& now, const geometry::Pose& odometry_now, double distance_scale,
                                         double turn_scale, const EdgeCrossing& crossing, const WallEnd& end,
                                         const EdgeOptions& options) {
-  const geometry::Pose before = pose_at(now, odometry_now, crossing.before, distance_scale, turn_scale);
-  const geometry::Pose after = pose_at(now, odometry_now, crossing.after, distance_scale, turn_scale);
-  // The edge nearer the end, seen from midway.
-  const geometry::Pose mid{(before.x_mm + after.x_mm) / 2, (before.y_mm + after.y_mm) / 2,
-                           before.th_rad + geometry::normalise_angle(after.th_rad - before.th_rad) / 2};
-  const double c = std::cos(mid.th_rad), s = std::sin(mid.th_rad);
-  const double sx = mid.x_mm + c * crossing.sensor.x - s * crossing.sensor.y;
-  const double sy = mid.y_mm + s * crossing.sensor.x + c * crossing.sensor.y;
-  const double bearing = geometry::normalise_angle(std::atan2(end.at.y - sy, end.at.x - sx) - mid.th_rad - crossing.axis_rad);
-  const int side = bearing >= 0 ? 1 : -1;
-  const EdgeView then = view(before, crossing.sensor, crossing.axis_rad, side, options.beam_half_width_rad, end);
-  const EdgeView later = view(after, crossing.sensor, crossing.axis_rad, side, options.beam_half_width_rad, end);
+  const auto [then, later] = views(now, odometry_now, distance_scale, turn_scale, crossing, end, options.beam_half_width_rad, 0);
   // The motion must carry the end out of the lobe for an opening, into it for a closing.
   const double step = later.outside_mm - then.outside_mm;
   if (crossing.opened ? step <= 0 : step >= 0) return std::nullopt;

@@ -71,6 +71,12 @@ struct CrossingFit {
   double variance_mm2 = 0;
 };
 
+// How far `end` lies outside the lobe's left (`side` 1) or right (-1) edge,
+// midway between the crossing's two readings, whether or not it can be the
+// crossing's end.
+double outside_mm(const geometry::Pose& now, const geometry::Pose& odometry_now, double distance_scale, double turn_scale,
+                  const EdgeCrossing& crossing, const WallEnd& end, double half_width_rad, int side);
+
 // How `crossing` fits `end` with the robot at `now` (odometry `odometry_now`):
 // nothing when the end cannot be the crossing's (the wall is not in the beam
 // at that range, the wall would not echo the edge ray, the motion crossed the

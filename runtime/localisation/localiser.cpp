@@ -92,7 +92,8 @@ behaviors::Pose Localiser::update(const behaviors::Lps& lps) {
     std::vector<RecentEcho> fresh;
     for (const auto& sonar : lps.sonars())
       if (sonar.echo && sonar.fresh) fresh.push_back({{sonar.sensor.x, sonar.sensor.y}, sonar.heading_rad, sonar.range_mm});
-    if (relocaliser_.lost(walls_, filter_->pose(), fresh, last_step_.echoes_used, distance, turn)) relocalise(lps.cycle());
+    const bool lost = relocaliser_.lost(walls_, filter_->pose(), fresh, last_step_.echoes_used, distance, turn);
+    if (relocaliser_.searching() || lost) relocalise(lps.cycle());
   }
   move_echoes(before_echoes);
   remember_echoes(lps);
@@ -175,6 +176,7 @@ void Localiser::correct_from_echoes(const behaviors::Lps& lps) {
 void Localiser::correct_from_edges(const behaviors::Lps& lps) {
   const auto crossings = edge_tracker_.update(lps, options_.edges);
   const geometry::Pose odometry{lps.odometry().x_mm, lps.odometry().y_mm, lps.odometry().th_rad};
+  bool kept = false;
   for (const auto& crossing : crossings) {
     const behaviors::Pose pose = filter_->pose();
     const double distance_scale = filter_->state()(3), turn_scale = filter_->state()(4);
@@ -202,17 +204,18 @@ void Localiser::correct_from_edges(const behaviors::Lps& lps) {
     }
     if (!best || ambiguous) {
       ++last_step_.edges_rejected;
-      along_.rejected(crossing, lps.cycle());
+      kept = along_.rejected(crossing, lps.cycle()) || kept;
       continue;
     }
     filter_->correct(*best);
+    along_.explained();
     ++last_step_.edges_used;
     ++edge_corrections_;
   }
-  if (crossings.empty() || !options_.along.enabled) return;
+  if (!kept) return;
   const behaviors::Pose pose = filter_->pose();
   const auto by = along_.shift(ends_, {pose.x_mm, pose.y_mm, pose.th_rad}, odometry, filter_->state()(3),
-                               filter_->state()(4), options_.edges, max_range_mm_, lps.cycle());
+                               filter_->state()(4), options_.edges, lps.cycle());
   if (!by) return;
   // What the shift is known to: its sigma along the heading, added to the position's covariance.
   const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad), sigma = options_.along.sigma_after_mm;
@@ -224,17 +227,30 @@ void Localiser::correct_from_edges(const behaviors::Lps& lps) {
 
 void Localiser::relocalise(std::uint64_t cycle) {
   last_step_.searched = true;
-  const behaviors::Pose estimate = filter_->pose();
-  const std::uint64_t since = cycle > options_.relocaliser.search_window_cycles ? cycle - options_.relocaliser.search_window_cycles : 0;
-  std::vector<RecentEcho> recent;
-  for (const auto& echo : echoes_) {
-    if (echo.cycle <= since) continue;
-    const map::Point where = relative(estimate, echo.point.where), sensor = relative(estimate, echo.point.sensor);
-    recent.push_back({sensor, behaviors::normalise_angle(echo.point.beam_rad - estimate.th_rad),
-                      std::hypot(where.x - sensor.x, where.y - sensor.y)});
+  if (!relocaliser_.searching()) {
+    const behaviors::Pose estimate = filter_->pose();
+    const std::uint64_t window = options_.relocaliser.search_window_cycles;
+    const std::uint64_t since = cycle > window ? cycle - window : 0;
+    std::vector<RecentEcho> recent;
+    for (const auto& echo : echoes_) {
+      if (echo.cycle <= since) continue;
+      const map::Point where = relative(estimate, echo.point.where), sensor = relative(estimate, echo.point.sensor);
+      recent.push_back({sensor, behaviors::normalise_angle(echo.point.beam_rad - estimate.th_rad),
+                        std::hypot(where.x - sensor.x, where.y - sensor.y)});
+    }
+    relocaliser_.begin_search(walls_, estimate, std::move(recent));
   }
-  last_step_.relocalised = relocaliser_.search(walls_, estimate, recent);
-  if (last_step_.relocalised) filter_->reset_pose(last_step_.relocalised->pose, last_step_.relocalised->covariance);
+  const behaviors::Pose origin = relocaliser_.searching() ? relocaliser_.search_origin() : filter_->pose();
+  auto found = relocaliser_.search_step(options_.relocaliser.poses_per_cycle);
+  if (!found) return;
+  // The search placed the robot as it was when the search began: the
+  // estimate's motion since then (odometry and corrections) carries it to now.
+  const behaviors::Pose now = filter_->pose();
+  const map::Point moved = relative(origin, now.point());
+  found->pose = {compose(found->pose, moved).x, compose(found->pose, moved).y,
+                 behaviors::normalise_angle(found->pose.th_rad + now.th_rad - origin.th_rad)};
+  last_step_.relocalised = found;
+  filter_->reset_pose(found->pose, found->covariance);
 }
 
 void Localiser::correct_from_walls(std::uint64_t cycle) {

@@ -71,7 +71,7 @@ struct LocaliserStep {
   int edges_used = 0;       // a beam's edge crossing a wall's end, matched to the map's
   int edges_rejected = 0;   // no wall end fits it, or two do
   std::optional<map::Point> shifted;  // the along-corridor recovery moved the estimate by this
-  bool searched = false;    // the estimate looked lost: poses around it were scored
+  bool searched = false;    // a search for a lost estimate scored poses in this cycle (it spans several)
   std::optional<Relocalisation> relocalised;  // the search's pose, when the filter was reset to it
 };
 

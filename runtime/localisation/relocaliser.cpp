@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 
 namespace tino::localisation {
 
@@ -58,13 +59,20 @@ std::vector<map::Point> Relocaliser::beam_ends(double heading_rad, const std::ve
 }
 
 Relocaliser::Score Relocaliser::score(map::Point at, const std::vector<map::Point>& ends) const {
+  return score_within(at, ends, std::numeric_limits<double>::infinity());
+}
+
+Relocaliser::Score Relocaliser::score_within(map::Point at, const std::vector<map::Point>& ends, double max_cost) const {
   Score result;
+  const double n_echoes = static_cast<double>(std::max<std::size_t>(ends.size() / kRays, 1));
+  const double max_total = max_cost * n_echoes;
   for (std::size_t i = 0; i < ends.size(); i += kRays) {
     double misfit = options_.cost_cap_mm;
     for (std::size_t ray = i; ray < i + kRays; ++ray)
       misfit = std::min(misfit, field_->distance({at.x + ends[ray].x, at.y + ends[ray].y}));
     result.cost += misfit * misfit;
     if (misfit < options_.inlier_mm) ++result.inliers;
+    if (result.cost > max_total) return {std::numeric_limits<double>::infinity(), 0, 0};
   }
   const double n = static_cast<double>(std::max<std::size_t>(ends.size() / kRays, 1));
   result.cost /= n;
@@ -74,39 +82,86 @@ Relocaliser::Score Relocaliser::score(map::Point at, const std::vector<map::Poin
 
 std::optional<Relocalisation> Relocaliser::search(const WallMap& walls, const behaviors::Pose& estimate,
                                                   const std::vector<RecentEcho>& echoes) {
+  begin_search(walls, estimate, echoes);
+  std::optional<Relocalisation> found;
+  while (searching()) found = search_step(std::numeric_limits<int>::max());
+  return found;
+}
+
+void Relocaliser::begin_search(const WallMap& walls, const behaviors::Pose& estimate, std::vector<RecentEcho> echoes) {
   ++searches_;
   wait_cycles_ = options_.retry_cycles;
-  if (echoes.empty()) return std::nullopt;
   field(walls);
+  search_.emplace();
+  search_->estimate = estimate;
+  search_->echoes = std::move(echoes);
+  search_->grid = {estimate, static_cast<int>(std::round(options_.search_radius_mm / options_.search_step_mm)),
+                   static_cast<int>(std::round(options_.search_half_turn_rad / options_.search_step_rad)),
+                   options_.search_step_mm, options_.search_step_rad};
+  search_->heading = -search_->grid.turns;
+}
 
-  struct Candidate {
-    behaviors::Pose pose;
-    Score score;
-  };
-  std::vector<Candidate> scored;
-  auto grid = [&](const behaviors::Pose& centre, double radius_mm, double step_mm, double half_turn_rad, double step_rad) {
-    const int steps = static_cast<int>(std::round(radius_mm / step_mm));
-    const int turns = static_cast<int>(std::round(half_turn_rad / step_rad));
-    // Heading by heading: the beams' ends turn once, then move with the position.
-    for (int k = -turns; k <= turns; ++k) {
-      const double heading = behaviors::normalise_angle(centre.th_rad + k * step_rad);
-      const auto ends = beam_ends(heading, echoes);
-      for (int i = -steps; i <= steps; ++i) {
-        for (int j = -steps; j <= steps; ++j) {
-          const map::Point at{centre.x_mm + i * step_mm, centre.y_mm + j * step_mm};
-          if (field_->distance(at) < options_.min_clearance_mm) continue;
-          scored.push_back({{at.x, at.y, heading}, score(at, ends)});
-        }
-      }
+bool Relocaliser::scan(int& poses) {
+  Search& search = *search_;
+  const Grid& grid = search.grid;
+  const int side = 2 * grid.steps + 1;
+  while (search.heading <= grid.turns) {
+    if (search.cell == 0) {
+      search.ends = beam_ends(behaviors::normalise_angle(grid.centre.th_rad + search.heading * grid.step_rad), search.echoes);
     }
-  };
-  auto better = [](const Candidate& a, const Candidate& b) { return a.score.cost < b.score.cost; };
+    const double heading = behaviors::normalise_angle(grid.centre.th_rad + search.heading * grid.step_rad);
+    for (; search.cell < side * side; ++search.cell) {
+      if (poses <= 0) return false;
+      const int i = search.cell / side - grid.steps, j = search.cell % side - grid.steps;
+      const map::Point at{grid.centre.x_mm + i * grid.step_mm, grid.centre.y_mm + j * grid.step_mm};
+      if (field_->distance(at) < options_.min_clearance_mm) continue;
+      // A pose that cannot be the best, nor near enough to it to widen the
+      // covariance, need not be scored to the end: most poses of a search are such.
+      const double bound = options_.near_best_cost_factor * search.best_cost + options_.near_best_margin_mm2;
+      const Score fit = score_within(at, search.ends, bound);
+      search.best_cost = std::min(search.best_cost, fit.cost);
+      search.scored.push_back({{at.x, at.y, heading}, fit});
+      --poses;
+    }
+    search.cell = 0;
+    ++search.heading;
+  }
+  return true;
+}
 
-  grid(estimate, options_.search_radius_mm, options_.search_step_mm, options_.search_half_turn_rad, options_.search_step_rad);
-  if (scored.empty()) return std::nullopt;
-  const Candidate coarse = *std::min_element(scored.begin(), scored.end(), better);
-  const std::size_t coarse_count = scored.size();
-  grid(coarse.pose, options_.search_step_mm, options_.search_step_mm / 4, options_.search_step_rad, options_.search_step_rad / 4);
+std::optional<Relocalisation> Relocaliser::search_step(int poses) {
+  if (!search_) return std::nullopt;
+  if (search_->echoes.empty()) {
+    search_.reset();
+    return std::nullopt;
+  }
+  auto better = [](const Candidate& a, const Candidate& b) { return a.score.cost < b.score.cost; };
+  while (poses > 0) {
+    if (!scan(poses)) return std::nullopt;
+    if (search_->fine) return conclude();
+    if (search_->scored.empty()) {
+      search_.reset();
+      return std::nullopt;
+    }
+    // The coarse grid is done: a finer one round its best.
+    const Candidate coarse = *std::min_element(search_->scored.begin(), search_->scored.end(), better);
+    search_->coarse_count = search_->scored.size();
+    search_->fine = true;
+    search_->grid = {coarse.pose, 4, 4, options_.search_step_mm / 4, options_.search_step_rad / 4};
+    search_->heading = -search_->grid.turns;
+    search_->cell = 0;
+  }
+  return std::nullopt;
+}
+
+std::optional<Relocalisation> Relocaliser::conclude() {
+  const Search search = std::move(*search_);
+  search_.reset();
+  const auto& scored = search.scored;
+  const std::size_t coarse_count = search.coarse_count;
+  const auto& estimate = search.estimate;
+  const auto& echoes = search.echoes;
+  auto better = [](const Candidate& a, const Candidate& b) { return a.score.cost < b.score.cost; };
   const Candidate best = *std::min_element(scored.begin(), scored.end(), better);
   const Score current = score(estimate.point(), beam_ends(estimate.th_rad, echoes));
 

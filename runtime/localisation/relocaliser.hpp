@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -63,6 +64,10 @@ struct RelocaliserOptions {
   double near_best_margin_mm2 = 2500;      // and within (50 mm)^2 of it
   double min_sigma_mm = 60;
   double min_sigma_rad = 0.03;
+
+  // Poses scored per cycle: a search is spread over cycles so that none of
+  // them is late (about 1.2 us a pose for 50 echoes in Release: 0.5 ms).
+  int poses_per_cycle = 400;
 };
 
 // A fresh echo of the recent past, in the frame of the current estimate.
@@ -89,9 +94,17 @@ class Relocaliser {
   bool lost(const WallMap& walls, const behaviors::Pose& estimate, const std::vector<RecentEcho>& fresh,
             int echoes_used, double distance_mm, double turn_rad);
   // The best pose around `estimate` for `echoes`, when it is clearly better
-  // than `estimate`. Detection starts again afterwards either way.
+  // than `estimate`. Detection starts again afterwards either way. All at once:
+  // begin_search and search_step spread the same work over cycles.
   std::optional<Relocalisation> search(const WallMap& walls, const behaviors::Pose& estimate,
                                        const std::vector<RecentEcho>& echoes);
+  void begin_search(const WallMap& walls, const behaviors::Pose& estimate, std::vector<RecentEcho> echoes);
+  bool searching() const { return search_.has_value(); }
+  // Scores up to `poses` more poses of the search under way. When that ends
+  // it, the search's outcome, else nothing (`searching()` says which).
+  std::optional<Relocalisation> search_step(int poses);
+  // The estimate the search under way started from (its result is relative to it).
+  const behaviors::Pose& search_origin() const { return search_->estimate; }
 
   const RelocaliserOptions& options() const { return options_; }
   std::uint64_t searches() const { return searches_; }
@@ -110,15 +123,43 @@ class Relocaliser {
     int inliers = 0;  // echoes near a wall
     double inlier_share = 0;
   };
+  struct Candidate {
+    behaviors::Pose pose;
+    Score score;
+  };
+  // A grid of poses round `centre`, heading by heading: the beams' ends turn
+  // once per heading, then move with the position.
+  struct Grid {
+    behaviors::Pose centre;
+    int steps = 0, turns = 0;
+    double step_mm = 0, step_rad = 0;
+  };
+  struct Search {
+    behaviors::Pose estimate;
+    std::vector<RecentEcho> echoes;
+    Grid grid;
+    bool fine = false;           // the second grid, round the coarse best
+    int heading = 0, cell = 0;   // the next pose to score: heading from -turns, cell row by row
+    std::vector<map::Point> ends;  // of the current heading
+    std::vector<Candidate> scored;
+    std::size_t coarse_count = 0;
+    double best_cost = std::numeric_limits<double>::infinity();  // so far
+  };
   static constexpr std::size_t kRays = 3;  // the beam's axis and edges
   // Where each echo's rays end, relative to the robot's position, at `heading_rad`.
   std::vector<map::Point> beam_ends(double heading_rad, const std::vector<RecentEcho>& echoes) const;
   // How well echoes ending at `ends` (from beam_ends) fit a robot at `at`.
   Score score(map::Point at, const std::vector<map::Point>& ends) const;
+  // The same, given up (an infinite cost) once the cost is sure to exceed `max_cost`.
+  Score score_within(map::Point at, const std::vector<map::Point>& ends, double max_cost) const;
   const DistanceField& field(const WallMap& walls);
+  // Scores poses of the current grid until `poses` are scored or it is done: whether it is.
+  bool scan(int& poses);
+  std::optional<Relocalisation> conclude();
 
   RelocaliserOptions options_;
   std::optional<DistanceField> field_;  // built at the first cycle
+  std::optional<Search> search_;
   std::deque<Sample> window_;
   std::uint64_t wait_cycles_ = 0;
   std::uint64_t searches_ = 0, relocalisations_ = 0;

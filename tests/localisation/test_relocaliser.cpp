@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <optional>
 #include <vector>
 
 #include "localisation/beam_model.hpp"
@@ -92,4 +93,36 @@ TEST_CASE("relocaliser: lost only when the echoes stay far from the walls and th
   // obstacle the map does not know): not lost.
   Relocaliser matching;
   for (std::uint64_t cycle = 0; cycle < 3 * window; ++cycle) CHECK_FALSE(matching.lost(walls, off, echoes, 3, 20, 0));
+}
+
+TEST_CASE("relocaliser: a search spread over cycles scores at most its budget a cycle and ends where the one-shot search does") {
+  const WallMap walls(test::office_map());
+  const behaviors::Pose truth{12000, 4000, 30 * kDeg};
+  const behaviors::Pose estimate{12700, 4700, 15 * kDeg};
+  const auto echoes = echoes_at(walls, truth);
+  Relocaliser at_once;
+  const auto expected = at_once.search(walls, estimate, echoes);
+  REQUIRE(expected);
+
+  Relocaliser spread;
+  spread.begin_search(walls, estimate, echoes);
+  std::optional<Relocalisation> found;
+  int cycles = 0;
+  while (spread.searching()) {
+    found = spread.search_step(spread.options().poses_per_cycle);
+    ++cycles;
+    if (spread.searching()) CHECK_FALSE(found);
+  }
+  REQUIRE(found);
+  MESSAGE(expected->candidates, " poses in ", cycles, " cycles");
+  // Every pose scored, no cycle more than its budget.
+  CHECK(found->candidates == expected->candidates);
+  CHECK(cycles >= expected->candidates / spread.options().poses_per_cycle);
+  CHECK(cycles <= expected->candidates / spread.options().poses_per_cycle + 2);
+  CHECK(found->pose.x_mm == expected->pose.x_mm);
+  CHECK(found->pose.y_mm == expected->pose.y_mm);
+  CHECK(found->pose.th_rad == expected->pose.th_rad);
+  CHECK(found->covariance.isApprox(expected->covariance));
+  CHECK(spread.searches() == 1);
+  CHECK(spread.relocalisations() == 1);
 }

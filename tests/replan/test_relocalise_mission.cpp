@@ -39,7 +39,7 @@ struct Disturbed {
   double error_after_jump_mm = 0;       // the first cycle after the jump
   std::uint64_t recovered_cycle = 0;     // the first cycle within 300 mm again (0: never)
   double worst_after_recovery_mm = 0;    // from then to the end
-  std::uint64_t relocalisations = 0, searches = 0;
+  std::uint64_t relocalisations = 0, searches = 0, along_shifts = 0;
   std::optional<localisation::Relocalisation> first;  // the first reset
   // CPU time of each cycle (simulator step and controller), with and without a search.
   std::vector<double> ordinary_us, search_us;
@@ -76,6 +76,7 @@ Disturbed run_disturbed(std::uint64_t jump_cycle, double dx, double dy, int dth_
     const auto& relocaliser = controller.localiser().relocaliser();
     result.relocalisations = relocaliser.relocalisations();
     result.searches = relocaliser.searches();
+    result.along_shifts = controller.localiser().along_recovery().shifts();
   };
   result.run = test::run_monitored(std::move(setup));
   return result;
@@ -93,8 +94,13 @@ TEST_CASE("office Room12: the robot moved a metre in Corridor1 relocalises, the 
        disturbed.recovered_cycle, ", worst after ", disturbed.worst_after_recovery_mm, " mm");
   auto ordinary = disturbed.ordinary_us;
   std::sort(ordinary.begin(), ordinary.end());
+  auto searching = disturbed.search_us;
+  std::sort(searching.begin(), searching.end());
   MESSAGE("CPU per cycle: the first ", disturbed.first_us, " us, then median ", ordinary[ordinary.size() / 2],
-          " us, max ", ordinary.back(), " us; search cycles ", fmt::format("{}", fmt::join(disturbed.search_us, ", ")), " us");
+          " us, max ", ordinary.back(), " us; the search spread over ", searching.size(), " cycles, median ",
+          searching.empty() ? 0.0 : searching[searching.size() / 2], " us, max ", searching.empty() ? 0.0 : searching.back(), " us");
+  // Spread over cycles: a search is many cycles, not one.
+  CHECK(searching.size() > 10);
   CHECK(disturbed.error_after_jump_mm > 900);  // the jump was not noticed by the odometry
   REQUIRE(disturbed.first);
   // The reset's covariance says what the echoes could not tell: where along
@@ -125,6 +131,26 @@ TEST_CASE("office Room12: the robot moved 850 mm and turned 15 degrees at 12 s r
   CHECK(disturbed.relocalisations >= 1);
   REQUIRE(disturbed.recovered_cycle > 0);
   CHECK(disturbed.recovered_cycle < 120 + 60);
+  CHECK(disturbed.worst_after_recovery_mm < 300);
+  CHECK(run.outcome == Outcome::succeeded);
+  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
+  CHECK(run.printed("knows Room12"));
+}
+
+TEST_CASE("office Room12: the robot moved a metre straight along Corridor1 is found by the door jambs, and reaches Room12") {
+  // At 2.5 s the robot drives west along Corridor1; it is put a metre farther
+  // west. Every echo still fits a wall (the relocaliser sees nothing wrong):
+  // the jambs of the doors it passes are seen a metre from where the
+  // estimate expects them, and agree on the shift (along_recovery.hpp).
+  const auto disturbed = run_disturbed(25, -1000, 0, 0);
+  const auto& run = disturbed.run;
+  INFO(run.transcript());
+  MESSAGE("searches ", disturbed.searches, ", along shifts ", disturbed.along_shifts, ", recovered at cycle ",
+          disturbed.recovered_cycle, ", worst after ", disturbed.worst_after_recovery_mm, " mm");
+  CHECK(disturbed.error_after_jump_mm > 900);
+  CHECK(disturbed.along_shifts >= 1);
+  REQUIRE(disturbed.recovered_cycle > 0);
+  CHECK(disturbed.recovered_cycle < 25 + 100);  // within 10 s of the jump
   CHECK(disturbed.worst_after_recovery_mm < 300);
   CHECK(run.outcome == Outcome::succeeded);
   CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
