@@ -28,9 +28,8 @@ namespace {
 
 // The plan's task is Corridor28:Room100: seven corridor segments along the
 // top row to the far room's first door, and round by the right-hand
-// corridor and the bottom row to its second. (From Corridor1, 34 segments,
-// the localiser's estimate along the row drifts by 2 % of the distance:
-// docs/from-map.md.)
+// corridor and the bottom row to its second. (From Corridor1, 34 segments:
+// test_ring_home.cpp, in lock-step.)
 constexpr sim::Pose2 kStart = test::kRingStart;
 constexpr const char* kActivity = "COND_PLAN_FOR_Room100";
 constexpr const char* kGoalRoom = "Room100";
@@ -138,12 +137,13 @@ void check_world(const DoorWorld& world) {
 
 TEST_CASE("ring100-robot: the far room's first door open - in through Door101") { check_world({"ring100-door101.svg", {}}); }
 
-// Known defect, not hidden: in the Debug ASan+UBSan build (8x) this world's
-// long way round once lost the robot's place along Corridor70 (the KA state
-// went back to Corridor33, the follow timed out, the replan drove back along
-// the top row): the localiser's along-corridor drift on the ring
-// (docs/from-map.md). It passes in Release; under the sanitizers it is skipped
-// until the drift is fixed.
+// Skipped under the sanitizers, not hidden: in the Debug ASan+UBSan build
+// (8x) this world's long way round once lost the robot's place along
+// Corridor70 (the KA state went back to Corridor33, the follow timed out, the
+// replan drove back along the top row): the localiser's along-corridor drift
+// on the ring. The drift is fixed (door jambs as along-corridor observations:
+// test_ring_home.cpp drives the whole row within 36 mm in Release); the skip
+// stays until this case has been run under the sanitizers again.
 TEST_CASE("ring100-robot: Door101 and every other door passed closed - round the ring and in through Door100" *
           doctest::skip(test::sanitized_build)) {
   const std::vector<std::string> passed = doors_passed();
