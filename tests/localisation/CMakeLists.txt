@@ -7,6 +7,6 @@ target_compile_definitions(tino_patrol_lockstep PRIVATE TINO_SOURCE_DIR="${PROJE
 target_link_libraries(tino_patrol_lockstep PUBLIC tino_robot_runtime tino_sim_core tino_surveillance_activities fmt::fmt)
 
 tino_add_test(tino_localisation_tests
-  SOURCES main.cpp test_units.cpp test_relocaliser.cpp test_patrol.cpp
+  SOURCES main.cpp test_units.cpp test_edges.cpp test_relocaliser.cpp test_patrol.cpp
   LIBS tino_patrol_lockstep tino_localisation
   LABELS localisation)
