@@ -192,7 +192,8 @@ void Localiser::correct_from_edges(const behaviors::Lps& lps) {
     std::optional<RangeInnovation> best;
     const WallEnd* best_end = nullptr;
     bool ambiguous = false;
-    for (const auto* end : ends_.near({pose.x_mm, pose.y_mm}, max_range_mm_ + 1000)) {
+    // The end is at the reading's range on the wall's side: only those near enough are tried.
+    for (const auto* end : ends_.near({pose.x_mm, pose.y_mm}, crossing.wall_range_mm + 500)) {
       const auto fit = crossing_fit({pose.x_mm, pose.y_mm, pose.th_rad}, odometry, distance_scale, turn_scale, crossing,
                                     *end, options_.edges);
       if (!fit) continue;
