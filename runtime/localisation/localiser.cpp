@@ -52,13 +52,15 @@ bool visible(map::Point sensor, map::Point where, const MapWall& target, const s
 }  // namespace
 
 Localiser::Localiser(const map::Map& map, LocaliserOptions options)
-    : walls_(map), options_(options), relocaliser_(options.relocaliser) {}
+    : walls_(map), ends_(walls_), options_(options), relocaliser_(options.relocaliser), along_(options.along) {}
 
 void Localiser::set_enabled(bool on) {
   if (on && !options_.enabled) {
     filter_.reset();
     echoes_.clear();
     relocaliser_ = Relocaliser(options_.relocaliser);
+    edge_tracker_ = {};
+    along_ = AlongRecovery(options_.along);
   }
   options_.enabled = on;
 }
@@ -86,11 +88,13 @@ geometry::Pose Localiser::update(const behaviors::Lps& lps) {
 
   const geometry::Pose before_echoes = filter_->pose();
   if (options_.echo_updates) correct_from_echoes(lps);
+  if (options_.edges.enabled) correct_from_edges(lps);
   if (relocaliser_.options().enabled) {
     std::vector<RecentEcho> fresh;
     for (const auto& sonar : lps.sonars())
       if (sonar.echo && sonar.fresh) fresh.push_back({{sonar.sensor.x, sonar.sensor.y}, sonar.heading_rad, sonar.range_mm});
-    if (relocaliser_.lost(walls_, filter_->pose(), fresh, last_step_.echoes_used, distance, turn)) relocalise(lps.cycle());
+    const bool lost = relocaliser_.lost(walls_, filter_->pose(), fresh, last_step_.echoes_used, distance, turn);
+    if (relocaliser_.searching() || lost) relocalise(lps.cycle());
   }
   move_echoes(before_echoes);
   remember_echoes(lps);
@@ -170,19 +174,85 @@ void Localiser::correct_from_echoes(const behaviors::Lps& lps) {
   }
 }
 
+void Localiser::correct_from_edges(const behaviors::Lps& lps) {
+  const auto crossings = edge_tracker_.update(lps, options_.edges);
+  const geometry::Pose odometry{lps.odometry().x_mm, lps.odometry().y_mm, lps.odometry().th_rad};
+  bool kept = false;
+  for (const auto& crossing : crossings) {
+    const geometry::Pose pose = filter_->pose();
+    const double distance_scale = filter_->state()(3), turn_scale = filter_->state()(4);
+    const auto fit_at = [&](const WallEnd& end) {
+      return [&](const geometry::Pose& at) -> std::optional<double> {
+        const auto fit = crossing_fit({at.x_mm, at.y_mm, at.th_rad}, odometry, distance_scale, turn_scale, crossing, end,
+                                      options_.edges);
+        if (!fit) return std::nullopt;
+        return fit->outside_mm;
+      };
+    };
+    // The end whose fit is best; another end elsewhere also in the gate makes it ambiguous.
+    std::optional<RangeInnovation> best;
+    const WallEnd* best_end = nullptr;
+    bool ambiguous = false;
+    // The end is at the reading's range on the wall's side: only those near enough are tried.
+    for (const auto* end : ends_.near({pose.x_mm, pose.y_mm}, crossing.wall_range_mm + 500)) {
+      const auto fit = crossing_fit({pose.x_mm, pose.y_mm, pose.th_rad}, odometry, distance_scale, turn_scale, crossing,
+                                    *end, options_.edges);
+      if (!fit) continue;
+      auto innovation = filter_->innovation(fit_at(*end), 0.0, fit->variance_mm2);
+      if (!innovation || innovation->mahalanobis2 > options_.edges.gate_mahalanobis2) continue;
+      if (best_end && std::hypot(end->at.x - best_end->at.x, end->at.y - best_end->at.y) > options_.edges.ambiguity_mm)
+        ambiguous = true;
+      if (!best || innovation->mahalanobis2 < best->mahalanobis2) best = innovation, best_end = end;
+    }
+    if (!best || ambiguous) {
+      ++last_step_.edges_rejected;
+      kept = along_.rejected(crossing, lps.cycle()) || kept;
+      continue;
+    }
+    filter_->correct(*best);
+    along_.explained();
+    ++last_step_.edges_used;
+    ++edge_corrections_;
+  }
+  if (!kept) return;
+  const geometry::Pose pose = filter_->pose();
+  const auto by = along_.shift(ends_, {pose.x_mm, pose.y_mm, pose.th_rad}, odometry, filter_->state()(3),
+                               filter_->state()(4), options_.edges, lps.cycle());
+  if (!by) return;
+  // What the shift is known to: its sigma along the heading, added to the position's covariance.
+  const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad), sigma = options_.along.sigma_after_mm;
+  Eigen::Matrix2d added;
+  added << c * c, c * s, c * s, s * s;
+  filter_->shift_pose({by->x, by->y}, added * sigma * sigma);
+  last_step_.shifted = map::Point{by->x, by->y};
+}
+
 void Localiser::relocalise(std::uint64_t cycle) {
   last_step_.searched = true;
-  const geometry::Pose estimate = filter_->pose();
-  const std::uint64_t since = cycle > options_.relocaliser.search_window_cycles ? cycle - options_.relocaliser.search_window_cycles : 0;
-  std::vector<RecentEcho> recent;
-  for (const auto& echo : echoes_) {
-    if (echo.cycle <= since) continue;
-    const map::Point where = relative(estimate, echo.point.where), sensor = relative(estimate, echo.point.sensor);
-    recent.push_back({sensor, geometry::normalise_angle(echo.point.beam_rad - estimate.th_rad),
-                      std::hypot(where.x - sensor.x, where.y - sensor.y)});
+  if (!relocaliser_.searching()) {
+    const geometry::Pose estimate = filter_->pose();
+    const std::uint64_t window = options_.relocaliser.search_window_cycles;
+    const std::uint64_t since = cycle > window ? cycle - window : 0;
+    std::vector<RecentEcho> recent;
+    for (const auto& echo : echoes_) {
+      if (echo.cycle <= since) continue;
+      const map::Point where = relative(estimate, echo.point.where), sensor = relative(estimate, echo.point.sensor);
+      recent.push_back({sensor, geometry::normalise_angle(echo.point.beam_rad - estimate.th_rad),
+                        std::hypot(where.x - sensor.x, where.y - sensor.y)});
+    }
+    relocaliser_.begin_search(walls_, estimate, std::move(recent));
   }
-  last_step_.relocalised = relocaliser_.search(walls_, estimate, recent);
-  if (last_step_.relocalised) filter_->reset_pose(last_step_.relocalised->pose, last_step_.relocalised->covariance);
+  const geometry::Pose origin = relocaliser_.searching() ? relocaliser_.search_origin() : filter_->pose();
+  auto found = relocaliser_.search_step(options_.relocaliser.poses_per_cycle);
+  if (!found) return;
+  // The search placed the robot as it was when the search began: the
+  // estimate's motion since then (odometry and corrections) carries it to now.
+  const geometry::Pose now = filter_->pose();
+  const map::Point moved = relative(origin, now.point());
+  found->pose = {compose(found->pose, moved).x, compose(found->pose, moved).y,
+                 geometry::normalise_angle(found->pose.th_rad + now.th_rad - origin.th_rad)};
+  last_step_.relocalised = found;
+  filter_->reset_pose(found->pose, found->covariance);
 }
 
 void Localiser::correct_from_walls(std::uint64_t cycle) {
