@@ -10,6 +10,7 @@
 #include <boost/spirit/home/x3/support/ast/variant.hpp>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "frontend/source.hpp"
@@ -22,10 +23,13 @@ struct Node {
   SourceLoc loc;
 };
 
-// A name as written. Inside a family body it may contain `$X` references to
-// the family's variables, replaced when the family is expanded.
+// A name as written: a view into the KB's text, or, once a family is
+// expanded, into the name the SourceManager keeps for it (source.hpp), so
+// that an AST is valid as long as its SourceManager. Inside a family body
+// it may contain `$X` references to the family's variables, replaced when
+// the family is expanded.
 struct Identifier : Node {
-  std::string text;
+  std::string_view text;
 };
 
 // A role in `∀R.C`, `∃R.{a}` or `∃ₖ R`: a static role or an action; a sensing

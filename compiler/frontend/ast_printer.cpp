@@ -30,11 +30,11 @@ struct Printer {
   int indent = 0;
 
   std::string operator()(const Top&) const { return "top"; }
-  std::string operator()(const ConceptName& c) const { return c.name.text; }
+  std::string operator()(const ConceptName& c) const { return std::string(c.name.text); }
   std::string operator()(const Fills& f) const {
     return fmt::format("exists {}.{{{}}}", to_source(f.role), f.individual.text);
   }
-  std::string operator()(const NotKnown& n) const { return "not_K " + n.proposition.text; }
+  std::string operator()(const NotKnown& n) const { return fmt::format("not_K {}", n.proposition.text); }
   std::string operator()(const Kappa& k) const { return "exists_K " + to_source(k.action); }
   std::string operator()(const x3::forward_ast<All>& a) const {
     const All& all = a.get();
@@ -54,17 +54,17 @@ struct Printer {
   std::string operator()(const Disjoint& s) const { return "disjoint " + join(s.names) + ";"; }
   std::string operator()(const RoleDecl& s) const { return "role " + join(s.names) + ";"; }
   std::string operator()(const IndividualDecl& s) const {
-    return "individual " + s.name.text + (s.description ? " : " + to_source(*s.description) : "") + ";";
+    return fmt::format("individual {}{};", s.name.text, s.description ? " : " + to_source(*s.description) : "");
   }
   static std::string binding(const std::optional<Binding>& b) {
     if (!b) return "";
     const std::string timeout = b->timeout ? fmt::format(" timeout {} {}", number(b->timeout->amount), b->timeout->unit.text) : "";
-    if (b->arguments.empty()) return " = " + b->behavior.text + timeout;
+    if (b->arguments.empty()) return fmt::format(" = {}{}", b->behavior.text, timeout);
     return fmt::format(" = {}({}){}", b->behavior.text, join(b->arguments), timeout);
   }
   static std::string cost(const std::optional<double>& c) { return c ? " cost " + number(*c) : ""; }
   std::string operator()(const MovingAction& s) const {
-    return "moving " + s.name.text + binding(s.binding) + cost(s.cost) + ";";
+    return fmt::format("moving {}{}{};", s.name.text, binding(s.binding), cost(s.cost));
   }
   std::string operator()(const SensingAction& s) const {
     return fmt::format("sensing {} senses {} / {}{}{}{};", s.name.text, s.proposition.text, s.negation.text,
@@ -87,14 +87,17 @@ struct Printer {
   }
   std::string operator()(const Disjunction& s) const {
     std::string alternatives;
-    for (const ConceptName& c : s.alternatives) alternatives += (alternatives.empty() ? "" : " or ") + c.name.text;
+    for (const ConceptName& c : s.alternatives) {
+      if (!alternatives.empty()) alternatives += " or ";
+      alternatives += c.name.text;
+    }
     return fmt::format("{} <= {};", to_source(s.condition), alternatives);
   }
   std::string operator()(const Init& s) const { return "init " + to_source(s.description) + ";"; }
   std::string operator()(const Goal& s) const {
     std::vector<std::string> alternatives;
     for (const Conjunction& c : s.alternatives) alternatives.push_back(to_source(c));
-    return "goal " + (s.name ? s.name->text + ": " : "") + fmt::format("{}", fmt::join(alternatives, " or ")) +
+    return "goal " + (s.name ? fmt::format("{}: ", s.name->text) : "") + fmt::format("{}", fmt::join(alternatives, " or ")) +
            (s.from ? " from " + to_source(*s.from) : "") + ";";
   }
   std::string operator()(const Include& s) const { return fmt::format("include \"{}\";", s.path); }
@@ -103,7 +106,7 @@ struct Printer {
     std::string rows;
     for (const auto& row : family.rows) {
       if (!rows.empty()) rows += ", ";
-      rows += family.variables.size() == 1 && row.size() == 1 ? row.front().text : "(" + join(row) + ")";
+      rows += family.variables.size() == 1 && row.size() == 1 ? std::string(row.front().text) : "(" + join(row) + ")";
     }
     std::string out = fmt::format("for {} in {} {{\n", join(family.variables), rows);
     Printer inner{indent + 1};
@@ -116,11 +119,11 @@ struct Printer {
 
 std::string to_source(const RoleRef& role) {
   switch (role.polarity) {
-    case Polarity::positive: return role.name.text + "+";
-    case Polarity::negative: return role.name.text + "-";
+    case Polarity::positive: return fmt::format("{}+", role.name.text);
+    case Polarity::negative: return fmt::format("{}-", role.name.text);
     case Polarity::none: break;
   }
-  return role.name.text;
+  return std::string(role.name.text);
 }
 
 std::string to_source(const Conjunction& conjunction) {

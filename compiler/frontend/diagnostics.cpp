@@ -111,7 +111,7 @@ std::string DiagnosticEngine::render() const {
 }
 
 namespace {
-std::size_t edit_distance(const std::string& a, const std::string& b) {
+std::size_t edit_distance(std::string_view a, std::string_view b) {
   std::vector<std::size_t> row(b.size() + 1);
   std::iota(row.begin(), row.end(), 0);
   for (std::size_t i = 1; i <= a.size(); ++i) {
@@ -127,7 +127,7 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }
 }  // namespace
 
-std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates) {
+std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates) {
   std::size_t limit = std::clamp<std::size_t>(name.size() / 3, 1, 3);
   std::optional<std::string> best;
   std::size_t best_distance = limit + 1;

@@ -100,6 +100,6 @@ class DiagnosticEngine {
 
 // The closest of `candidates` to `name` by edit distance, if close enough to
 // be a plausible typo (a third of the name's length, at least 1, at most 3).
-std::optional<std::string> closest_name(const std::string& name, const std::vector<std::string>& candidates);
+std::optional<std::string> closest_name(std::string_view name, const std::vector<std::string>& candidates);
 
 }  // namespace tino

@@ -33,7 +33,10 @@ bool is_valid_name(std::string_view text) {
 
 std::string join_names(const std::vector<ast::Identifier>& names) {
   std::string out;
-  for (const ast::Identifier& n : names) out += (out.empty() ? "" : ", ") + n.text;
+  for (const ast::Identifier& n : names) {
+    if (!out.empty()) out += ", ";
+    out += n.text;
+  }
   return out;
 }
 
@@ -53,7 +56,7 @@ struct Declared {
 };
 
 void declared_names(const ast::Statement& statement, std::vector<Declared>& out) {
-  auto add = [&](const ast::Identifier& i) { out.push_back({i.text, i.loc}); };
+  auto add = [&](const ast::Identifier& i) { out.push_back({std::string(i.text), i.loc}); };
   if (auto* s = boost::get<ast::ConceptDecl>(&statement.get())) {
     for (const auto& i : s->names) add(i);
   } else if (auto* r = boost::get<ast::RoleDecl>(&statement.get())) {
@@ -111,10 +114,10 @@ class Expander {
     std::set<std::string> variables;
     bool ok = true;
     for (const ast::Identifier& v : family.variables) {
-      if (v.text.find('$') != std::string::npos) {
+      if (v.text.find('$') != std::string_view::npos) {
         report_once(v.loc, fmt::format("a family variable is a plain name, not `{}`", v.text), 0);
         ok = false;
-      } else if (!variables.insert(v.text).second) {
+      } else if (!variables.emplace(v.text).second) {
         report_once(v.loc, fmt::format("the family variable `{}` is listed twice", v.text), 0);
         ok = false;
       }
@@ -141,7 +144,7 @@ class Expander {
           row_ok = false;
           break;
         }
-        bindings.emplace_back(family.variables[i].text, *value);
+        bindings.emplace_back(std::string(family.variables[i].text), *value);
       }
       if (!row_ok) continue;
 
@@ -169,8 +172,8 @@ class Expander {
   // Replaces `$X` / `${X}` in `id.text`; nullopt after reporting an error.
   std::optional<std::string> substitute_text(const ast::Identifier& id, const Bindings& bindings,
                                              std::uint32_t expansion, bool must_be_name) {
-    const std::string& text = id.text;
-    if (text.find('$') == std::string::npos) return text;
+    std::string_view text = id.text;
+    if (text.find('$') == std::string_view::npos) return std::string(text);
     SourceLoc loc = id.loc;
     loc.expansion = expansion;
     if (bindings.empty()) {
@@ -188,7 +191,7 @@ class Expander {
       if (braced) ++start;
       std::size_t stop = start;
       while (stop < text.size() && is_name_char(text[stop])) ++stop;
-      std::string variable = text.substr(start, stop - start);
+      std::string_view variable = text.substr(start, stop - start);
       i = braced ? stop + 1 : stop;
       auto found = std::find_if(bindings.rbegin(), bindings.rend(), [&](const auto& b) { return b.first == variable; });
       if (found == bindings.rend()) {
@@ -224,10 +227,10 @@ class Expander {
       void name(ast::Identifier& i) { replace(i, true); }
       void value(ast::Identifier& i) { replace(i, false); }
       void replace(ast::Identifier& i, bool must_be_name) {
-        if (i.text.find('$') == std::string::npos) return;  // nothing to substitute, the usual case
+        if (i.text.find('$') == std::string_view::npos) return;  // nothing to substitute, the usual case
         std::optional<std::string> text = self.substitute_text(i, bindings, expansion, must_be_name);
         if (text) {
-          i.text = std::move(*text);
+          i.text = self.sources_.keep_name(std::move(*text));
         } else {
           ok = false;
         }

@@ -55,4 +55,8 @@ std::uint32_t SourceManager::add_expansion(Expansion expansion) {
   return static_cast<std::uint32_t>(expansions_.size() - 1);
 }
 
+std::string_view SourceManager::keep_name(std::string name) {
+  return made_names_.emplace_back(std::move(name));
+}
+
 }  // namespace tino

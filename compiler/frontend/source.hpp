@@ -6,6 +6,7 @@
 // which every offset of a file lies on exactly one line).
 
 #include <cstdint>
+#include <deque>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -70,7 +71,11 @@ struct Expansion {
   std::string bindings;
 };
 
-// Owns every file of a compilation; FileIds index into it and stay valid.
+// Owns every file of a compilation, and the text of names that family
+// expansion makes: the AST's names are views into either, valid as long as
+// the SourceManager (the parser copies no name). FileIds index into it and
+// stay valid, and so do the files' texts (a deque never moves its elements,
+// so a short text kept in a string's own buffer does not move either).
 class SourceManager {
  public:
   SourceManager() { expansions_.push_back({}); }  // index 0 means "not expanded"
@@ -82,9 +87,14 @@ class SourceManager {
   std::uint32_t add_expansion(Expansion expansion);
   const Expansion& expansion(std::uint32_t index) const { return expansions_.at(index); }
 
+  // Keeps a name that is in no file (`Door$X` expanded to `Door12`) for as
+  // long as the sources, and returns a view of it.
+  std::string_view keep_name(std::string name);
+
  private:
-  std::vector<SourceFile> files_;
+  std::deque<SourceFile> files_;
   std::vector<Expansion> expansions_;
+  std::deque<std::string> made_names_;
 };
 
 // Number of UTF-8 code points in `bytes` (continuation bytes are not counted).

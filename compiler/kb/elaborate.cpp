@@ -12,11 +12,39 @@
 namespace tino::kb {
 namespace {
 
+// How many names and rules elaboration makes (upper bounds: a sensed
+// proposition may be declared already), so that the model's lists and name
+// tables (tens of MB for a large building) are allocated once instead of
+// growing by doubling and rehashing.
+struct Counts {
+  std::size_t concepts = 0, roles = 0, actions = 0, individuals = 0, rules = 0;
+};
+struct Counter {
+  using result_type = void;
+  Counts& counts;
+  void operator()(const ast::ConceptDecl& s) const { counts.concepts += s.names.size(); }
+  void operator()(const ast::Specialization&) const { ++counts.concepts; }
+  void operator()(const ast::Definition&) const { ++counts.concepts; }
+  void operator()(const ast::RoleDecl& s) const { counts.roles += s.names.size(); }
+  void operator()(const ast::IndividualDecl&) const { ++counts.individuals; }
+  void operator()(const ast::MovingAction&) const { ++counts.actions, ++counts.roles; }
+  void operator()(const ast::SensingAction&) const {
+    // its proposition and negation, its two outcomes' roles and effects
+    counts.concepts += 2, counts.roles += 2, counts.rules += 2, ++counts.actions;
+  }
+  void operator()(const ast::Rule&) const { ++counts.rules; }
+  void operator()(const ast::SenseRule&) const { counts.rules += 2; }  // ∃ₖ of both outcomes
+  void operator()(const ast::Disjunction& s) const { counts.rules += s.alternatives.size(); }
+  template <typename Other>
+  void operator()(const Other&) const {}
+};
+
 class Elaborator {
  public:
   explicit Elaborator(DiagnosticEngine& diagnostics) : diagnostics_(diagnostics) {}
 
   std::optional<Model> run(const ast::KnowledgeBase& kb) {
+    reserve(count_what_is_declared(kb));
     // Sensing actions declare their propositions only when nothing else does,
     // so they are declared after every other statement.
     for (const ast::Statement& statement : kb.statements) {
@@ -27,7 +55,6 @@ class Elaborator {
     }
     if (diagnostics_.has_errors()) return std::nullopt;
     model_.told.resize(model_.concepts.size());
-    model_.rules.reserve(rule_count(kb));
     for (const ast::Statement& statement : kb.statements) define(statement);
     add_sensing_effects();
     if (diagnostics_.has_errors()) return std::nullopt;
@@ -40,20 +67,23 @@ class Elaborator {
  private:
   // ---- pass 1: declarations ------------------------------------------------
 
-  // How many rules pass 2 makes, so that the rule list (tens of MB for a
-  // large building) is allocated once instead of doubling.
-  static std::size_t rule_count(const ast::KnowledgeBase& kb) {
-    std::size_t count = 0;
-    for (const ast::Statement& statement : kb.statements) {
-      if (boost::get<ast::Rule>(&statement) != nullptr) {
-        count += 1;
-      } else if (boost::get<ast::SenseRule>(&statement) != nullptr || boost::get<ast::SensingAction>(&statement) != nullptr) {
-        count += 2;  // ∃ₖ of both outcomes; the two effects of the outcomes
-      } else if (const auto* disjunction = boost::get<ast::Disjunction>(&statement)) {
-        count += disjunction->alternatives.size();
-      }
-    }
-    return count;
+  static Counts count_what_is_declared(const ast::KnowledgeBase& kb) {
+    Counts counts;
+    Counter counter{counts};
+    for (const ast::Statement& statement : kb.statements) boost::apply_visitor(counter, statement);
+    return counts;
+  }
+
+  void reserve(const Counts& counts) {
+    model_.concepts.reserve(counts.concepts);
+    model_.concept_by_name.reserve(counts.concepts);
+    model_.roles.reserve(counts.roles);
+    model_.role_by_name.reserve(counts.roles);
+    model_.actions.reserve(counts.actions);
+    model_.action_by_name.reserve(counts.actions);
+    model_.individuals.reserve(counts.individuals);
+    model_.individual_by_name.reserve(counts.individuals);
+    model_.rules.reserve(counts.rules);
   }
 
   static bool is_sensing_action(const ast::Statement& statement) {
@@ -78,7 +108,7 @@ class Elaborator {
       return;
     }
     model_.individual_by_name.emplace(s.name.text, static_cast<IndividualId>(model_.individuals.size()));
-    model_.individuals.push_back({s.name.text, s.name.loc});
+    model_.individuals.push_back({std::string(s.name.text), s.name.loc});
   }
   void declare_statement(const ast::MovingAction& s) {
     Action action;
@@ -108,8 +138,8 @@ class Elaborator {
     Action& declared = model_.actions[id];
     declared.proposition = positive;
     declared.negation = negative;
-    declared.role = declare_role(s.name.text + "+", id, Polarity::positive, s.name.loc);
-    model_.actions[id].negative_role = declare_role(s.name.text + "-", id, Polarity::negative, s.name.loc);
+    declared.role = declare_role(fmt::format("{}+", s.name.text), id, Polarity::positive, s.name.loc);
+    model_.actions[id].negative_role = declare_role(fmt::format("{}-", s.name.text), id, Polarity::negative, s.name.loc);
   }
   template <typename Other>
   void declare_statement(const Other&) {}
@@ -160,11 +190,11 @@ class Elaborator {
       duplicate("role", name, model_.roles[previous->second].loc);
       return false;
     }
-    action.name = name.text;
+    action.name = std::string(name.text);
     action.loc = name.loc;
     if (binding) {
-      Binding bound{binding->behavior.text, {}, binding->loc, std::nullopt};
-      for (const auto& argument : binding->arguments) bound.artifacts.push_back(argument.text);
+      Binding bound{std::string(binding->behavior.text), {}, binding->loc, std::nullopt};
+      for (const auto& argument : binding->arguments) bound.artifacts.emplace_back(argument.text);
       if (binding->timeout) bound.timeout = binding_timeout(*binding->timeout, diagnostics_);
       action.binding = std::move(bound);
     }
@@ -177,14 +207,14 @@ class Elaborator {
     return true;
   }
 
-  RoleId declare_role(const std::string& name, std::optional<ActionId> action, Polarity polarity, SourceLoc loc) {
+  RoleId declare_role(std::string_view name, std::optional<ActionId> action, Polarity polarity, SourceLoc loc) {
     if (auto previous = model_.role_by_name.find(name); previous != model_.role_by_name.end()) {
       duplicate("role", ast::Identifier{{loc}, name}, model_.roles[previous->second].loc);
       return previous->second;
     }
     RoleId id = static_cast<RoleId>(model_.roles.size());
     model_.role_by_name.emplace(name, id);
-    model_.roles.push_back({name, action, polarity, loc});
+    model_.roles.push_back({std::string(name), action, polarity, loc});
     return id;
   }
 
@@ -196,10 +226,10 @@ class Elaborator {
     add_concept(name.text, kind, name.loc);
   }
 
-  ConceptId add_concept(const std::string& name, ConceptKind kind, SourceLoc loc) {
+  ConceptId add_concept(std::string_view name, ConceptKind kind, SourceLoc loc) {
     ConceptId id = static_cast<ConceptId>(model_.concepts.size());
     model_.concept_by_name.emplace(name, id);
-    model_.concepts.push_back({name, kind, loc, std::nullopt, std::nullopt});
+    model_.concepts.push_back({std::string(name), kind, loc, std::nullopt, std::nullopt});
     return id;
   }
 
@@ -357,7 +387,7 @@ class Elaborator {
 
   void define_statement(const ast::Goal& s) {
     Goal goal;
-    goal.name = s.name ? s.name->text : std::string();
+    goal.name = s.name ? std::string(s.name->text) : std::string();
     for (const ast::Conjunction& alternative : s.alternatives) {
       goal.alternatives.push_back(resolver_.resolve(alternative, ExpressionResolver::Side::plain));
     }

@@ -4,13 +4,13 @@
 
 namespace tino::kb {
 
-std::optional<ConceptId> Model::find_concept(const std::string& name) const {
+std::optional<ConceptId> Model::find_concept(std::string_view name) const {
   auto it = concept_by_name.find(name);
   if (it == concept_by_name.end()) return std::nullopt;
   return it->second;
 }
 
-std::optional<RoleId> Model::find_role(const std::string& name) const {
+std::optional<RoleId> Model::find_role(std::string_view name) const {
   auto it = role_by_name.find(name);
   if (it == role_by_name.end()) return std::nullopt;
   return it->second;

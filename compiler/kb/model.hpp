@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 #include <vector>
 
@@ -20,6 +21,15 @@ using ConceptId = std::uint32_t;
 using RoleId = std::uint32_t;
 using ActionId = std::uint32_t;
 using IndividualId = std::uint32_t;
+
+// Maps names to ids; looked up with a view of a name (an AST's names are
+// views into the KB text), without making a string for each look-up.
+struct NameHash {
+  using is_transparent = void;
+  std::size_t operator()(std::string_view name) const { return std::hash<std::string_view>{}(name); }
+};
+template <typename Id>
+using NameMap = std::unordered_map<std::string, Id, NameHash, std::equal_to<>>;
 
 enum class ConceptKind {
   primitive,        // concept A; or A ≤ C
@@ -141,13 +151,13 @@ struct Model {
   std::string init_text;
   std::vector<Goal> goals;
 
-  std::unordered_map<std::string, ConceptId> concept_by_name;
-  std::unordered_map<std::string, RoleId> role_by_name;
-  std::unordered_map<std::string, ActionId> action_by_name;
-  std::unordered_map<std::string, IndividualId> individual_by_name;
+  NameMap<ConceptId> concept_by_name;
+  NameMap<RoleId> role_by_name;
+  NameMap<ActionId> action_by_name;
+  NameMap<IndividualId> individual_by_name;
 
-  std::optional<ConceptId> find_concept(const std::string& name) const;
-  std::optional<RoleId> find_role(const std::string& name) const;
+  std::optional<ConceptId> find_concept(std::string_view name) const;
+  std::optional<RoleId> find_role(std::string_view name) const;
   const std::string& concept_name(ConceptId id) const { return concepts.at(id).name; }
   const std::string& role_name(RoleId id) const { return roles.at(id).name; }
 };

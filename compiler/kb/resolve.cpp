@@ -105,7 +105,7 @@ void ExpressionResolver::add_term(Expr& expr, const ast::Fills& term, Side) {
     diagnostics_.error(fmt::format("`∃{}.{{{}}}` over an action is not supported: actions make their successor states with `∃ₖ`",
                                    term.role.name.text, term.individual.text),
                        term.loc)
-        .help("write `∃ₖ " + term.role.name.text + "` and the action's effects with `∀`");
+        .help(fmt::format("write `∃ₖ {}` and the action's effects with `∀`", term.role.name.text));
     return;
   }
   expr.fills.emplace_back(roles->front(), *individual);
@@ -146,7 +146,7 @@ void ExpressionResolver::add_term(Expr& expr, const ast::Kappa& term, Side side)
 // outcome `R+` / `R-`. With allow_both_outcomes, a bare sensing action
 // stands for both of its outcomes (persist ... through SenseOpenDoor4).
 std::optional<std::vector<RoleId>> ExpressionResolver::resolve_role(const ast::RoleRef& ref, bool allow_both_outcomes) {
-  const std::string& name = ref.name.text;
+  std::string_view name = ref.name.text;
   if (auto action = model_.action_by_name.find(name); action != model_.action_by_name.end()) {
     const Action& a = model_.actions[action->second];
     if (a.kind == ActionKind::moving) {

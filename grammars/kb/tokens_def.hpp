@@ -148,7 +148,7 @@ auto const variable_reference =
 
 auto const set_identifier = [](auto& context) {
   auto const& range = _attr(context);
-  _val(context).text.assign(range.begin(), range.end());
+  _val(context).text = std::string_view(range.begin(), static_cast<std::size_t>(range.end() - range.begin()));
 };
 
 struct identifier_id;

@@ -95,7 +95,7 @@ inline const ast::All& all_of(const ast::Term& term) {
 inline std::string name_of(const ast::Term& term) {
   auto* c = boost::get<ast::ConceptName>(&term.get());
   REQUIRE(c != nullptr);
-  return c->name.text;
+  return std::string(c->name.text);
 }
 
 }  // namespace test
