@@ -94,8 +94,15 @@ class KbReader {
   void read(FileId file, const fs::path& identity, std::vector<ast::Statement>& out) {
     read_.insert(identity);
     chain_.push_back({identity, sources_.file(file).path(), file});
-    std::vector<ast::Statement> statements =
-        expand_families(parse_statements(file, sources_, diagnostics_), sources_, diagnostics_);
+    std::vector<ast::Statement> statements = parse_statements(file, sources_, diagnostics_);
+    // Without families, expansion only looks for a `$X` outside any family,
+    // which a text without `$` cannot have: a large generated KB is not walked.
+    const bool has_family = std::any_of(statements.begin(), statements.end(), [](const ast::Statement& s) {
+      return boost::get<ast::x3::forward_ast<ast::Family>>(&s.get()) != nullptr;
+    });
+    if (has_family || sources_.file(file).text().find('$') != std::string_view::npos) {
+      statements = expand_families(std::move(statements), sources_, diagnostics_);
+    }
     const bool has_include = std::any_of(statements.begin(), statements.end(), [](const ast::Statement& s) {
       return boost::get<ast::Include>(&s.get()) != nullptr;
     });

@@ -241,6 +241,7 @@ Reasoner::Reasoner(const kb::Model& model) : model_(model) {
     if (stable || defined.empty()) break;
   }
 
+  rules_.reserve(model.rules.size());  // tens of MB for a large building: allocated once
   unconditional_effects_.assign(model.roles.size(), NormalFormStore::top);
   unconditional_effect_sources_.resize(model.roles.size());
   for (std::uint32_t index = 0; index < model.rules.size(); ++index) {

@@ -5,6 +5,8 @@
 // conjunctions are flattened into the enclosing one, so after parsing a
 // Term never holds a Conjunction.
 
+#include <algorithm>
+
 #include "grammars/kb/tokens_def.hpp"
 
 namespace tino::grammar::rules {
@@ -34,7 +36,15 @@ auto const dot_after_role = named("`.` after the role name", lit('.'));
 
 auto const flatten_terms = [](auto& context) {
   std::vector<ast::Term>& out = _val(context).terms;
-  for (ast::Term& t : _attr(context)) {
+  std::vector<ast::Term>& parsed = _attr(context);
+  auto is_parenthesized = [](const ast::Term& t) {
+    return boost::get<x3::forward_ast<ast::Conjunction>>(&t.get()) != nullptr;
+  };
+  if (out.empty() && std::none_of(parsed.begin(), parsed.end(), is_parenthesized)) {
+    out = std::move(parsed);  // the usual case: nothing to flatten, the list is taken as it is
+    return;
+  }
+  for (ast::Term& t : parsed) {
     if (auto* inner = boost::get<x3::forward_ast<ast::Conjunction>>(&t.get())) {
       for (ast::Term& u : inner->get().terms) out.push_back(std::move(u));
     } else {

@@ -211,13 +211,14 @@ struct statement_list_parser : x3::parser<statement_list_parser> {
         continue;
       }
       std::size_t const errors_before = state.syntax_errors;
-      ast::Statement parsed;
+      // Parsed in place at the end of the list (a statement is a large
+      // variant: not moved there afterwards), and taken back if it failed.
       Iterator it = first;
-      if (statement.parse(it, last, context, x3::unused, parsed)) {
-        out.push_back(std::move(parsed));
+      if (statement.parse(it, last, context, x3::unused, out.emplace_back())) {
         first = it;
         continue;
       }
+      out.pop_back();
       Iterator resume = first;
       if (state.syntax_errors == errors_before) {
         report_no_statement(state, first);
