@@ -9,16 +9,14 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
-#include <cstdio>
+#include <optional>
 #include <vector>
 
 #include "driver/compilation.hpp"
 #include "generator/office_building.hpp"
+#include "support/child_process.hpp"
 
 namespace {
 
@@ -32,15 +30,15 @@ struct Measurement {
   bool limit_reached = false;
 };
 
-// Runs in the child: returns 0 and writes the figures to `out`.
-int measure(const bench::BuildingSpec& spec, std::size_t max_states, int out) {
+// Runs in the child process (support/child_process.hpp).
+std::optional<Measurement> measure(const bench::BuildingSpec& spec, std::size_t max_states) {
   driver::Compilation compilation;
   std::string kb = bench::office_building_kb(spec);
   using clock = std::chrono::steady_clock;
   auto t0 = clock::now();
-  if (!compilation.parse_text("building.kb", kb)) return 1;
+  if (!compilation.parse_text("building.kb", kb)) return std::nullopt;
   auto t1 = clock::now();
-  if (!compilation.elaborate() || !compilation.reason()) return 1;
+  if (!compilation.elaborate() || !compilation.reason()) return std::nullopt;
   auto t2 = clock::now();
   bool built = compilation.make_foe(std::nullopt, true, max_states);
   auto t3 = clock::now();
@@ -52,28 +50,14 @@ int measure(const bench::BuildingSpec& spec, std::size_t max_states, int out) {
   m.states = compilation.foe().size();
   m.edges = compilation.foe().edge_count();
   m.limit_reached = !built;
-  if (write(out, &m, sizeof m) != static_cast<ssize_t>(sizeof m)) return 1;
-  return 0;
+  return m;
 }
 
 std::optional<Measurement> measure_in_child(const bench::BuildingSpec& spec, std::size_t max_states) {
-  int pipe_ends[2];
-  if (pipe(pipe_ends) != 0) return std::nullopt;
-  pid_t child = fork();
-  if (child == 0) {
-    close(pipe_ends[0]);
-    _exit(measure(spec, max_states, pipe_ends[1]));
-  }
-  close(pipe_ends[1]);
-  Measurement m;
-  ssize_t got = read(pipe_ends[0], &m, sizeof m);
-  close(pipe_ends[0]);
-  int status = 0;
-  rusage usage{};
-  wait4(child, &status, 0, &usage);
-  if (got != static_cast<ssize_t>(sizeof m) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
-  m.peak_kib = usage.ru_maxrss;
-  return m;
+  auto measured = bench::measure_in_child<Measurement>([&] { return measure(spec, max_states); });
+  if (!measured) return std::nullopt;
+  measured->result.peak_kib = measured->peak_kib;
+  return measured->result;
 }
 
 void print_row(const Measurement& m, const Measurement* previous) {

@@ -1,2 +1,2 @@
 add_executable(bench_frontend bench_frontend.cpp)
-target_link_libraries(bench_frontend PRIVATE tino_driver tino_bench_generator CLI11::CLI11)
+target_link_libraries(bench_frontend PRIVATE tino_driver tino_bench_generator tino_bench_support CLI11::CLI11)

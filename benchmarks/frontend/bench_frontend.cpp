@@ -10,9 +10,6 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <sys/resource.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <chrono>
 #include <ctime>
@@ -21,6 +18,7 @@
 
 #include "driver/compilation.hpp"
 #include "generator/office_building.hpp"
+#include "support/child_process.hpp"
 
 namespace {
 
@@ -47,57 +45,37 @@ struct Measurement {
   long peak_kib = 0;
 };
 
-long current_peak_kib() {
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss;
-}
-
 double seconds(clock_type::time_point from, clock_type::time_point to) {
   return std::chrono::duration<double>(to - from).count();
 }
 
-// Runs in the child: returns 0 and writes the figures to `out`.
-int measure(const bench::BuildingSpec& spec, int out) {
+// Runs in the child process (support/child_process.hpp).
+std::optional<Measurement> measure(const bench::BuildingSpec& spec) {
   Measurement m;
   std::string kb = bench::office_building_kb(spec);
   m.megabytes = static_cast<double>(kb.size()) / 1e6;
-  m.kb_rss_kib = current_peak_kib();
+  m.kb_rss_kib = bench::peak_rss_kib();
   driver::Compilation compilation;
   auto t0 = clock_type::now();
-  if (!compilation.parse_text("building.kb", std::move(kb))) return 1;
+  if (!compilation.parse_text("building.kb", std::move(kb))) return std::nullopt;
   auto t1 = clock_type::now();
-  m.parsed_kib = current_peak_kib();
-  if (!compilation.elaborate()) return 1;
+  m.parsed_kib = bench::peak_rss_kib();
+  if (!compilation.elaborate()) return std::nullopt;
   auto t2 = clock_type::now();
-  m.elaborated_kib = current_peak_kib();
-  if (!compilation.reason()) return 1;
+  m.elaborated_kib = bench::peak_rss_kib();
+  if (!compilation.reason()) return std::nullopt;
   auto t3 = clock_type::now();
   m.parse_seconds = seconds(t0, t1);
   m.elaborate_seconds = seconds(t1, t2);
   m.reason_seconds = seconds(t2, t3);
-  if (write(out, &m, sizeof m) != static_cast<ssize_t>(sizeof m)) return 1;
-  return 0;
+  return m;
 }
 
 std::optional<Measurement> measure_in_child(const bench::BuildingSpec& spec) {
-  int pipe_ends[2];
-  if (pipe(pipe_ends) != 0) return std::nullopt;
-  pid_t child = fork();
-  if (child == 0) {
-    close(pipe_ends[0]);
-    _exit(measure(spec, pipe_ends[1]));
-  }
-  close(pipe_ends[1]);
-  Measurement m;
-  ssize_t got = read(pipe_ends[0], &m, sizeof m);
-  close(pipe_ends[0]);
-  int status = 0;
-  rusage usage{};
-  wait4(child, &status, 0, &usage);
-  if (got != static_cast<ssize_t>(sizeof m) || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return std::nullopt;
-  m.peak_kib = usage.ru_maxrss;
-  return m;
+  auto measured = bench::measure_in_child<Measurement>([&] { return measure(spec); });
+  if (!measured) return std::nullopt;
+  measured->result.peak_kib = measured->peak_kib;
+  return measured->result;
 }
 
 std::string throughput(double megabytes, double seconds) {
@@ -115,7 +93,9 @@ int main(int argc, char** argv) {
   CLI11_PARSE(app, argc, argv);
 
   fmt::print("issue 12's figures for N = 3333 (8.0 MB): parse 1.06 s, elaborate 0.50 s, reason 0.28 s, "
-             "front end 1.84 s (4.3 MB/s), 229 MB peak; target <= 0.1 s (>= 80 MB/s), <= 100 MB\n\n");
+             "front end 1.84 s (4.3 MB/s), 229 MB peak; target <= 0.1 s (>= 80 MB/s), <= 100 MB\n");
+  fmt::print("before names became views (main at 8bd6d94, this benchmark): parse 0.511 s, elaborate 0.529 s, "
+             "reason 0.253 s, front end 1.294 s (6.2 MB/s), 230.6 MiB peak\n\n");
   fmt::print("{:>6} {:>6} {:>9} {:>8} {:>9} {:>8} {:>9} {:>8} {:>9} {:>8} {:>9} {:>9}\n", "N", "MB", "parse s", "MB/s",
              "elab. s", "MB/s", "reason s", "MB/s", "total s", "MB/s", "peak MiB", "KB MiB");
   fmt::print("{:>6} {:>6} {:>18} {:>18}\n", "", "", "(peak MiB after)", "(peak MiB after)");
