@@ -8,5 +8,6 @@ tino_add_test(test_frontend
     test_includes.cpp
     test_two_doors.cpp
     test_snippets.cpp
+    test_name_views.cpp
   LIBS tino_frontend
   LABELS frontend)

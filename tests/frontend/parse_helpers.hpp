@@ -92,6 +92,13 @@ inline const ast::All& all_of(const ast::Term& term) {
   return all->get();
 }
 
+// The name of a concept-name term, as the AST holds it (a view).
+inline std::string_view name_view(const ast::Term& term) {
+  auto* c = boost::get<ast::ConceptName>(&term.get());
+  REQUIRE(c != nullptr);
+  return c->name.text;
+}
+
 inline std::string name_of(const ast::Term& term) {
   auto* c = boost::get<ast::ConceptName>(&term.get());
   REQUIRE(c != nullptr);
