@@ -10,6 +10,7 @@ target_include_directories(tino_behaviors PUBLIC $<BUILD_INTERFACE:${PROJECT_SOU
 target_link_libraries(tino_behaviors PUBLIC tino_executor tino_map tino_pioneer PRIVATE PkgConfig::FUZZYLITE nlohmann_json::nlohmann_json)
 
 # The stereo head behind behaviors/stereo_head.hpp: the only part of the
-# behaviors that needs OpenCV (not exported: the package's behaviors stay free of it).
-add_library(tino_stereo_behaviors stereo_perception.cpp)
-target_link_libraries(tino_stereo_behaviors PUBLIC tino_behaviors tino_stereo PRIVATE fmt::fmt)
+# behaviors that needs OpenCV (a library of its own: tino_behaviors stays free of it).
+find_package(Threads REQUIRED)
+add_library(tino_stereo_behaviors stereo_perception.cpp perception_thread.cpp)
+target_link_libraries(tino_stereo_behaviors PUBLIC tino_behaviors tino_stereo Threads::Threads PRIVATE fmt::fmt)

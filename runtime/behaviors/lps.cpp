@@ -52,17 +52,50 @@ void Lps::update(const pioneer::RobotState& state) {
     if (echo.echo && echo.fresh) points_.push_back({to_map(echo.hit()), cycle_});
   }
   std::erase_if(points_, [this](const ObstaclePoint& p) {
-    return p.seen_at + options_.keep_cycles < cycle_ || distance_to(p.where) > options_.keep_radius_mm;
+    const std::uint64_t keep = p.source == PointSource::stereo ? options_.range_keep_cycles : options_.keep_cycles;
+    return p.seen_at + keep < cycle_ || distance_to(p.where) > options_.keep_radius_mm;
   });
 }
 
-void Lps::relocate(const Pose& pose) {
-  // Each kept echo keeps its place in the robot's frame.
-  for (auto& point : points_) {
-    const Local local = to_robot(point.where);
-    const double c = std::cos(pose.th_rad), s = std::sin(pose.th_rad);
-    point.where = {pose.x_mm + c * local.x - s * local.y, pose.y_mm + s * local.x + c * local.y};
+void Lps::add_range_points(std::span<const Local> points) {
+  std::vector<map::Point> line;
+  line.reserve(points.size());
+  for (const Local& point : points) line.push_back(to_map(point));
+  const bool recent = previous_range_cycle_ + options_.range_confirm_cycles >= cycle_;
+  const auto confirmed = [&](map::Point p) {
+    return recent && std::ranges::any_of(previous_range_line_, [&](map::Point q) {
+      return std::hypot(p.x - q.x, p.y - q.y) <= options_.range_point_confirm_mm;
+    });
+  };
+  const auto supported = [&](std::size_t i) {
+    constexpr std::size_t kReach = 8;
+    int neighbours = 0;
+    for (std::size_t j = i > kReach ? i - kReach : 0; j < std::min(points.size(), i + kReach + 1); ++j)
+      if (j != i && std::hypot(line[i].x - line[j].x, line[i].y - line[j].y) <= options_.range_point_confirm_mm) ++neighbours;
+    return neighbours >= options_.range_point_support;
+  };
+  std::optional<Local> last_kept;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const Local& point = points[i];
+    if (point.distance() > options_.keep_radius_mm) continue;
+    if (last_kept && std::hypot(point.x - last_kept->x, point.y - last_kept->y) < options_.range_point_spacing_mm) continue;
+    if (!supported(i) || !confirmed(line[i])) continue;
+    points_.push_back({line[i], cycle_, PointSource::stereo});
+    last_kept = point;
   }
+  previous_range_line_ = std::move(line);
+  previous_range_cycle_ = cycle_;
+}
+
+void Lps::relocate(const Pose& pose) {
+  // Each kept echo and range point keeps its place in the robot's frame.
+  const double pc = std::cos(pose.th_rad), ps = std::sin(pose.th_rad);
+  const auto move = [&](map::Point& where) {
+    const Local local = to_robot(where);
+    where = {pose.x_mm + pc * local.x - ps * local.y, pose.y_mm + ps * local.x + pc * local.y};
+  };
+  for (auto& point : points_) move(point.where);
+  for (auto& point : previous_range_line_) move(point);
   anchor_.th_rad = normalise_angle(pose.th_rad - odometry_.th_rad);
   const double c = std::cos(anchor_.th_rad), s = std::sin(anchor_.th_rad);
   anchor_.x_mm = pose.x_mm - (c * odometry_.x_mm - s * odometry_.y_mm);
@@ -86,8 +119,12 @@ double Lps::bearing_to(map::Point p) const { return to_robot(p).bearing_rad(); }
 
 double Lps::clearance(double from_rad, double to_rad) const {
   double nearest = params_.max_sonar_range_mm;
+  // to_robot() for every point, with the pose's sine and cosine taken once:
+  // with stereo points there are a few hundred of them, six queries a cycle.
+  const double c = std::cos(pose_.th_rad), s = std::sin(pose_.th_rad);
   for (const auto& point : points_) {
-    const Local local = to_robot(point.where);
+    const double dx = point.where.x - pose_.x_mm, dy = point.where.y - pose_.y_mm;
+    const Local local{c * dx + s * dy, -s * dx + c * dy};
     const double bearing = local.bearing_rad();
     if (bearing < from_rad - 1e-9 || bearing > to_rad + 1e-9) continue;
     nearest = std::min(nearest, local.distance());

@@ -1,12 +1,14 @@
 #pragma once
 // The local perceptual space (thesis, section 3.2.3, Saphira's LPS): where the
-// robot is, what its sonars see, and the map's artifacts placed around it.
+// robot is, what its sonars and its stereo head see, and the map's artifacts
+// placed around it.
 // The map pose is an anchor composed with the odometry the robot reports;
 // localisation (runtime/localisation) moves the anchor with relocate() when
 // the sonars' walls say where the robot really is.
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "map/map.hpp"
@@ -38,17 +40,41 @@ struct SonarEcho {
 
 double normalise_angle(double rad);  // into (-pi, pi]
 
-// A sonar echo kept in the LPS (map frame) for a while: a Polaroid sonar
-// misses surfaces seen at a slant (specular reflection), so the last few
-// seconds of echoes describe the surroundings better than the last ping.
+enum class PointSource { sonar, stereo };
+
+// A sonar echo or a stereo range point kept in the LPS (map frame) for a
+// while: a Polaroid sonar misses surfaces seen at a slant (specular
+// reflection), so the last few seconds of echoes describe the surroundings
+// better than the last ping; the stereo head sees such surfaces at any
+// incidence, but only inside its field of view, so its points are kept as
+// long, for when the robot has turned away from them.
 struct ObstaclePoint {
   map::Point where;
   std::uint64_t seen_at = 0;  // cycle
+  PointSource source = PointSource::sonar;
 };
 
 struct LpsOptions {
   std::uint64_t keep_cycles = 30;  // 3 s of robot time
+  // The head sees only ahead (67 degrees): what it saw must outlast the turn
+  // the avoidance makes to go round it, until the robot is past.
+  std::uint64_t range_keep_cycles = 100;
   double keep_radius_mm = 3000;    // points farther away are dropped
+  // Of a range line's points (one per image column, about 4 mm apart on a
+  // surface 1 m away) one is kept every this many mm along the line: the
+  // avoidance needs the surface, not every column, and the clearance queries
+  // stay cheap.
+  double range_point_spacing_mm = 100;
+  // A range point is kept only when the previous range line had one this
+  // close (map frame), taken at most `range_confirm_cycles` before: a
+  // mismatch of the block matcher is a phantom in one frame, a surface is
+  // there in the next one too.
+  double range_point_confirm_mm = 150;
+  std::uint64_t range_confirm_cycles = 2;
+  // ... and when this many of its neighbouring columns (up to 8 on each
+  // side) lie within range_point_confirm_mm of it: a surface spans many
+  // columns (a 0.1 m post 3 m away, 8), a mismatch only a few.
+  int range_point_support = 5;
 };
 
 class Lps {
@@ -57,6 +83,10 @@ class Lps {
   Lps(const map::Map& map, pioneer::RobotParams params, Pose start, LpsOptions options = {});
 
   void update(const pioneer::RobotState& state);
+  // The surfaces of a range line taken in this cycle (robot frame, mm), kept
+  // beside the sonar echoes so that the avoidance sees what the sonars miss;
+  // only those the previous line confirms (LpsOptions).
+  void add_range_points(std::span<const Local> points);
 
   const map::Map& map() const { return map_; }
   const pioneer::RobotParams& params() const { return params_; }
@@ -81,9 +111,9 @@ class Lps {
   double distance_to(map::Point p) const;
   double bearing_to(map::Point p) const;
 
-  // Distance (mm, from the robot's centre) to the nearest kept echo whose
-  // bearing lies in [from, to] (radians, robot frame); the sonars' maximum
-  // range when there is none.
+  // Distance (mm, from the robot's centre) to the nearest kept point (sonar
+  // echo or stereo range point) whose bearing lies in [from, to] (radians,
+  // robot frame); the sonars' maximum range when there is none.
   double clearance(double from_rad, double to_rad) const;
   const std::vector<ObstaclePoint>& obstacle_points() const { return points_; }
   // The sonar pointing closest to `bearing_rad`, if one is within `tolerance_rad`.
@@ -97,6 +127,8 @@ class Lps {
   Pose odometry_;
   Pose pose_;
   std::vector<ObstaclePoint> points_;
+  std::vector<map::Point> previous_range_line_;  // map frame, every point
+  std::uint64_t previous_range_cycle_ = 0;
   std::uint64_t cycle_ = 0;
   std::vector<SonarEcho> sonars_;
   int stalled_cycles_ = 0;

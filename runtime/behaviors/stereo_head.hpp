@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "behaviors/lps.hpp"
 
@@ -38,6 +39,13 @@ class StereoHead {
   virtual std::optional<double> brightness() const = 0;
   // Whether the newest left image shows a lit room (section 8.2's routine).
   virtual LightSeen light_seen() const = 0;
+  // The newest range line's surfaces (robot frame, mm, from the robot's
+  // centre): what the LPS keeps beside the sonar echoes.
+  virtual const std::vector<Local>& range_points() const = 0;
+  // The controller's cycle `robot_cycle` begins: a head fed from another
+  // thread takes up its newest frame here, so that every behavior of the
+  // cycle reads the same one. A head updated by its caller ignores it.
+  virtual void begin_cycle(std::uint64_t robot_cycle) { (void)robot_cycle; }
 };
 
 }  // namespace tino::behaviors

@@ -20,6 +20,11 @@ Controller::Controller(const map::Map& map, pioneer::RobotParams params, behavio
 behaviors::MotionCommand Controller::cycle(const pioneer::RobotState& state) {
   lps_.update(state);
   if (localiser_.enabled()) lps_.relocate(localiser_.update(lps_));
+  if (stereo_) {
+    // After the relocation: the line's points are placed from the corrected pose.
+    stereo_->begin_cycle(lps_.cycle());
+    if (stereo_->fault().empty() && stereo_->scan_cycle() == lps_.cycle()) lps_.add_range_points(stereo_->range_points());
+  }
   if (on_localised) on_localised(lps_);
   blender_.begin_cycle();
   executor_.step();

@@ -34,14 +34,20 @@ class Controller {
 
   void start(activity::Activity activity) { executor_.start(std::move(activity)); }
   // One cycle: the LPS takes the new state, the localiser corrects its pose
-  // against the map, the behaviors step and post their wishes, the blender
-  // turns them into the velocities to send.
+  // against the map, the stereo head's new range line (if any) joins the
+  // LPS, the behaviors step and post their wishes, the blender turns them
+  // into the velocities to send.
   behaviors::MotionCommand cycle(const pioneer::RobotState& state);
   // The GRIPPER commands the last cycle's behaviors asked for, to send after its velocities.
   std::vector<pioneer::GripperCommand> take_gripper_commands() { return catalogue_.gripper().take(); }
   bool running() const { return executor_.running(); }
-  // The stereo head SenseDoorStereo reads (null: none); it must outlive the controller.
-  void attach_stereo(const behaviors::StereoHead* head) { catalogue_.attach_stereo(head); }
+  // The robot's stereo head (null: none); it must outlive the controller.
+  // Each cycle takes up its newest range line into the LPS beside the sonar
+  // echoes, and the stereo behaviors (SenseDoorStereo, DetectLight) read it.
+  void attach_stereo(behaviors::StereoHead* head) {
+    stereo_ = head;
+    catalogue_.attach_stereo(head);
+  }
   void stop_all() noexcept { executor_.stop_all(); }
 
   // Called every cycle once the pose is localised, before the behaviors
@@ -61,6 +67,7 @@ class Controller {
   behaviors::FuzzyBlender blender_;
   behaviors::VocabularyCatalogue catalogue_;
   executor::RobotExecutor executor_;
+  behaviors::StereoHead* stereo_ = nullptr;
 };
 
 // The map pose a robot starts from: the map's RobotHome, else the origin.

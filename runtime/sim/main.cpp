@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
   using namespace tino;
   CLI::App app{"tino-sim: a simulated Pioneer robot speaking the robot-server protocol"};
   std::string map_file = "kb/office.map", subclass = "pion1m", name = "tino-sim", svg, trace, start;
-  std::vector<std::string> doors, door_changes, obstacles, robots, lights, light_changes, packages;
+  std::vector<std::string> doors, door_changes, obstacles, panels, robots, lights, light_changes, packages;
   sim::ServerOptions server;
   sim::SimulationOptions options;
   double duration = 0;
@@ -83,6 +83,7 @@ int main(int argc, char** argv) {
   app.add_option("--door", doors, "initial door state, e.g. Door4=closed (all doors start open)");
   app.add_option("--door-change", door_changes, "door change at a simulated time, e.g. 30:Door4=closed");
   app.add_option("--obstacle", obstacles, "a box the map does not know: x1,y1,x2,y2 (mm)");
+  app.add_option("--panel", panels, "a thin panel the map does not know, at any angle: x1,y1,x2,y2 (mm)");
   app.add_option("--light", lights, "initial light state of a room, e.g. Room10=on (default: the map's, else off)");
   app.add_option("--light-change", light_changes, "light change at a simulated time, e.g. 30:Room10=off");
   app.add_option("--package", packages, "put a package in a room, e.g. Package1=Room12 (declares it if new)");
@@ -174,6 +175,11 @@ int main(int argc, char** argv) {
     auto box = sim::parse_obstacle(o, error);
     if (!box) return fail(error);
     scenario.obstacles.push_back(*box);
+  }
+  for (const auto& p : panels) {
+    auto panel = sim::parse_panel(p, error);
+    if (!panel) return fail(error);
+    scenario.panels.push_back(*panel);
   }
   for (const auto& l : lights) {
     auto setting = sim::parse_light_setting(l, error);

@@ -28,7 +28,8 @@ void Recorder::record(const TraceSample& s) {
 
 void Recorder::note_door_change(double t_s, const DoorSetting& setting) { changes_.push_back({t_s, setting}); }
 
-std::string render_svg(const World& world, const Recorder& recorder, double robot_radius_mm) {
+std::string render_svg(const World& world, const Recorder& recorder, double robot_radius_mm,
+                       const std::vector<RangeLineDrawing>& range_lines) {
   // Plain variables, not a structured binding: clang 14 cannot capture those.
   const auto box = world.map().bounds();
   map::Point lo = box.first, hi = box.second;
@@ -61,6 +62,16 @@ std::string render_svg(const World& world, const Recorder& recorder, double robo
   for (const auto& o : world.obstacles())
     out += fmt::format("<rect x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#888\"/>\n", X(o.min.x),
                        Y(o.max.y), (o.max.x - o.min.x) * scale, (o.max.y - o.min.y) * scale);
+  for (const auto& p : world.panels()) line(p.surface, "stroke=\"#666\" stroke-width=\"4\"");
+  for (const auto& range_line : range_lines) {
+    if (range_line.points.empty()) continue;
+    const Point& first = range_line.points.front();
+    const Point& last = range_line.points.back();
+    out += fmt::format("<polygon points=\"{:.1f},{:.1f} {:.1f},{:.1f} {:.1f},{:.1f}\" fill=\"#e0a020\" fill-opacity=\"0.08\"/>\n",
+                       X(range_line.robot.x), Y(range_line.robot.y), X(first.x), Y(first.y), X(last.x), Y(last.y));
+    for (const Point& p : range_line.points)
+      out += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"1.2\" fill=\"#d07000\"/>\n", X(p.x), Y(p.y));
+  }
   for (const auto& d : world.map().doors) {
     const bool open = world.door_open(d.name);
     line(d.gap, open ? "stroke=\"#2a2\" stroke-width=\"2\" stroke-dasharray=\"4 3\""

@@ -36,7 +36,16 @@ class Recorder {
   std::vector<DoorChange> changes_;
 };
 
-std::string render_svg(const World& world, const Recorder& recorder, double robot_radius_mm);
+// A stereo range line as the robot placed it (map frame, mm), for the picture.
+struct RangeLineDrawing {
+  Point robot;
+  std::vector<Point> points;
+};
+
+// The world at the end of the run and the robot's true path; `range_lines`
+// (optional) drawn as dots, each joined to where the robot stood.
+std::string render_svg(const World& world, const Recorder& recorder, double robot_radius_mm,
+                       const std::vector<RangeLineDrawing>& range_lines = {});
 // Returns false (and says why in `error`) if the file cannot be written.
 bool write_text_file(const std::string& path, const std::string& text, std::string& error);
 

@@ -1,5 +1,6 @@
 #include "sim/scenario.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -86,12 +87,30 @@ std::optional<Obstacle> parse_obstacle(std::string_view text, std::string& error
   return o;
 }
 
+std::optional<Panel> parse_panel(std::string_view text, std::string& error) {
+  const auto words = map::split_words(text, ",");
+  std::vector<double> v;
+  for (const auto& w : words)
+    if (auto n = map::parse_number(w)) v.push_back(*n);
+  if (words.size() != 4 || v.size() != 4) {
+    error = fmt::format("`{}`: a panel is a segment x1,y1,x2,y2 in mm", text);
+    return std::nullopt;
+  }
+  const Panel panel{{{v[0], v[1]}, {v[2], v[3]}}};
+  if (std::hypot(v[2] - v[0], v[3] - v[1]) < 1) {
+    error = fmt::format("`{}`: the panel has no length", text);
+    return std::nullopt;
+  }
+  return panel;
+}
+
 void apply_initial(const Scenario& scenario, World& world) {
   for (const auto& d : scenario.doors) world.set_door_open(d.door, d.open);
   for (const auto& c : scenario.door_changes)
     if (!world.map().find_door(c.setting.door))
       throw std::invalid_argument(fmt::format("the map has no door `{}`", c.setting.door));
   for (const auto& o : scenario.obstacles) world.add_obstacle(o);
+  for (const auto& p : scenario.panels) world.add_panel(p);
   for (const auto& l : scenario.lights) world.set_light_on(l.room, l.on);
   for (const auto& c : scenario.light_changes)
     if (!world.map().find_room(c.setting.room))

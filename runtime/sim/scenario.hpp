@@ -37,6 +37,7 @@ struct Scenario {
   std::vector<DoorSetting> doors;
   std::vector<DoorChange> door_changes;
   std::vector<Obstacle> obstacles;
+  std::vector<Panel> panels;
   std::vector<LightSetting> lights;
   std::vector<LightChange> light_changes;
   std::vector<PackagePlacement> packages;  // declares a package or moves the map's
@@ -54,6 +55,8 @@ std::optional<LightChange> parse_light_change(std::string_view text, std::string
 std::optional<PackagePlacement> parse_package_placement(std::string_view text, std::string& error);
 // "x1,y1,x2,y2" in mm: a box
 std::optional<Obstacle> parse_obstacle(std::string_view text, std::string& error);
+// "x1,y1,x2,y2" in mm: a panel between two points
+std::optional<Panel> parse_panel(std::string_view text, std::string& error);
 // Checks door, room and package names against the map; throws std::invalid_argument.
 void apply_initial(const Scenario& scenario, World& world);
 

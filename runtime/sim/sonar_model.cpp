@@ -12,12 +12,13 @@ constexpr double kDegToRad = std::numbers::pi / 180;
 SonarModel::SonarModel(pioneer::RobotParams params, SonarOptions options, std::uint64_t seed)
     : params_(std::move(params)), options_(options), rng_(seed) {}
 
-double SonarModel::echo_probability(double incidence) const {
+double SonarModel::echo_probability(double incidence, bool smooth) const {
   const double deg = incidence / kDegToRad;
+  const double residual = smooth ? 0.0 : options_.residual_echo;
   if (deg <= options_.specular_start_deg) return 1;
-  if (deg >= options_.specular_full_deg) return options_.residual_echo;
+  if (deg >= options_.specular_full_deg) return residual;
   const double t = (deg - options_.specular_start_deg) / (options_.specular_full_deg - options_.specular_start_deg);
-  return 1 - t * (1 - options_.residual_echo);
+  return 1 - t * (1 - residual);
 }
 
 std::vector<double> SonarModel::read(const World& world, const Pose2& robot) {
@@ -39,7 +40,7 @@ std::vector<double> SonarModel::read(const World& world, const Pose2& robot) {
       // The coin is tossed for every ray, hit or not, so that the random
       // stream (and so a seeded run) does not depend on the geometry.
       const double toss = coin(rng_);
-      if (!hit || toss > echo_probability(hit->incidence_rad)) continue;
+      if (!hit || toss > echo_probability(hit->incidence_rad, hit->smooth)) continue;
       if (hit->distance_mm < best) { best = hit->distance_mm; echo = true; }
     }
     const double noise = gauss(rng_);

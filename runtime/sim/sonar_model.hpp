@@ -22,7 +22,7 @@ struct SonarOptions {
   double noise_sigma_fraction = 0.01;
   double specular_start_deg = 25;     // below this incidence every ray echoes
   double specular_full_deg = 55;      // above this only `residual_echo` of them do
-  double residual_echo = 0.05;
+  double residual_echo = 0.05;        // a wall's; a smooth panel's is 0
   double min_range_mm = 100;
 };
 
@@ -31,8 +31,9 @@ class SonarModel {
   SonarModel(pioneer::RobotParams params, SonarOptions options, std::uint64_t seed);
   // One range per transducer (mm); the maximum range when no echo returns.
   std::vector<double> read(const World& world, const Pose2& robot);
-  // Probability that a ray at this incidence echoes back.
-  double echo_probability(double incidence_rad) const;
+  // Probability that a ray at this incidence echoes back from a wall, or
+  // from a smooth panel (RayHit::smooth).
+  double echo_probability(double incidence_rad, bool smooth = false) const;
   const SonarOptions& options() const { return options_; }
 
  private:

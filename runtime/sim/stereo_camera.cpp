@@ -303,6 +303,7 @@ stereo::StereoFrame StereoCamera::render(const World& world, const Pose2& robot,
     for (const map::Segment& s : {map::Segment{a, b}, map::Segment{b, c}, map::Segment{c, e}, map::Segment{e, a}})
       add(s, head_.obstacle_height_m, 0.6, 9);
   }
+  for (const auto& panel : world.panels()) add(panel.surface, head_.obstacle_height_m, 0.6, 9);
 
   stereo::StereoFrame frame;
   frame.timestamp_s = time_s;

@@ -101,6 +101,11 @@ void World::add_obstacle(Obstacle obstacle) {
   rebuild();
 }
 
+void World::add_panel(Panel panel) {
+  panels_.push_back(panel);
+  rebuild();
+}
+
 void World::rebuild() {
   walls_ = map_.lines;
   // DATA points are walls too: a small cross the size of the map's resolution.
@@ -115,6 +120,8 @@ void World::rebuild() {
     const Point a = o.min, b{o.max.x, o.min.y}, c = o.max, e{o.min.x, o.max.y};
     walls_.insert(walls_.end(), {{a, b}, {b, c}, {c, e}, {e, a}});
   }
+  first_panel_ = walls_.size();  // the panels last: a hit tells its surface by its index
+  for (const auto& p : panels_) walls_.push_back(p.surface);
   grid_ = map::SegmentGrid(walls_);
 }
 
@@ -135,7 +142,7 @@ std::optional<RayHit> World::cast_ray(Point o, double heading, double max_range)
     const double len = std::hypot(sx, sy);
     // Angle between the ray and the surface normal.
     const double cos_to_normal = std::abs(rx * (-sy) + ry * sx) / len;
-    best = RayHit{t, std::acos(std::clamp(cos_to_normal, 0.0, 1.0)), {o.x + t * rx, o.y + t * ry}};
+    best = RayHit{t, std::acos(std::clamp(cos_to_normal, 0.0, 1.0)), {o.x + t * rx, o.y + t * ry}, i >= first_panel_};
   }
   return best;
 }

@@ -21,11 +21,20 @@ using map::Segment;
 struct Obstacle {
   Point min, max;  // an axis-aligned box the map does not know
 };
+// A thin flat panel the map does not know, standing at any angle: a glass
+// partition, a smooth board. Its face is smooth: unlike a wall (whose
+// roughness and corners return a few echoes at any angle) it is a mirror to
+// sonar beyond the specular incidence, so that at a slant the sonars do not
+// see it at all (SonarModel); the stereo head sees it at any incidence.
+struct Panel {
+  Segment surface;
+};
 
 struct RayHit {
   double distance_mm = 0;
   double incidence_rad = 0;  // 0 = the ray meets the surface head-on
   Point where;
+  bool smooth = false;       // a panel's face: a mirror to sonar (SonarModel)
 };
 
 class World {
@@ -38,6 +47,8 @@ class World {
   bool door_open(std::string_view door) const;
   void add_obstacle(Obstacle obstacle);
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  void add_panel(Panel panel);
+  const std::vector<Panel>& panels() const { return panels_; }
 
   // A room's light. A room the map gives no TinoLight gets a lamp at its
   // centre when first switched. Throws std::invalid_argument for a room the
@@ -74,7 +85,9 @@ class World {
   std::map<std::string, Point, std::less<>> lamps_;         // by room
   std::map<std::string, std::optional<Point>, std::less<>> packages_;
   std::vector<Obstacle> obstacles_;
+  std::vector<Panel> panels_;
   std::vector<Segment> walls_;
+  std::size_t first_panel_ = 0;  // walls_[first_panel_...] are the panels' faces
   map::SegmentGrid grid_;  // walls_, for the queries above
 };
 
