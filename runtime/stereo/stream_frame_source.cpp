@@ -45,12 +45,29 @@ void StreamFrameSource::fail(std::string why) {
   socket_ = -1;
 }
 
+void StreamFrameSource::drain_received() {
+  std::uint8_t chunk[65536];
+  while (socket_ >= 0) {
+    const ssize_t n = ::recv(socket_, chunk, sizeof chunk, MSG_DONTWAIT);
+    if (n > 0) {
+      decoder_.feed({chunk, static_cast<std::size_t>(n)});
+      continue;
+    }
+    if (n < 0 && errno == EINTR) continue;
+    return;  // nothing more for now; a close or an error is next()'s to report
+  }
+}
+
 std::optional<StereoFrame> StreamFrameSource::next() {
   using clock = std::chrono::steady_clock;
   const auto deadline = clock::now() + options_.timeout;
   std::uint8_t chunk[65536];
+  if (options_.newest_only) drain_received();
   while (socket_ >= 0) {
-    if (auto streamed = decoder_.pop()) {
+    auto streamed = decoder_.pop();
+    if (options_.newest_only)
+      while (auto newer = streamed ? decoder_.pop() : std::nullopt) streamed = std::move(newer);
+    if (streamed) {
       const cv::Size size = streamed->frame.left.size();
       if (options_.expected_width > 0 && (size.width != options_.expected_width || size.height != options_.expected_height)) {
         fail(fmt::format("camera stream {}: frame {} is {}x{}, the calibration expects {}x{}", describe(),

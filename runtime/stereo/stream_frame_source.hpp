@@ -20,6 +20,10 @@ struct StreamSourceOptions {
   int port = 8201;
   std::chrono::milliseconds timeout{2000};  ///< real time without a whole frame: the camera stopped
   int expected_width = 0, expected_height = 0;  ///< 0: any size
+  /// next() returns the newest whole frame already received, skipping (and
+  /// counting as missed) those it supersedes: a robot ranges the present, not
+  /// a backlog the socket kept while it was busy.
+  bool newest_only = false;
 };
 
 class StreamFrameSource final : public FrameSource {
@@ -39,6 +43,7 @@ class StreamFrameSource final : public FrameSource {
 
  private:
   void fail(std::string why);
+  void drain_received();  // feeds the decoder every byte already received (a close is left to next())
   StreamSourceOptions options_;
   int socket_ = -1;
   FrameStreamDecoder decoder_;

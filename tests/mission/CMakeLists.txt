@@ -9,9 +9,13 @@ tino_add_test(tino_behaviors_tests
 
 # The thesis's missions over the link (mission.hpp): office Room12 and
 # Room13, PATROL and LIGHTS_PATROL (examples/patrol), the mail delivery.
+# The office KB with the doors sensed by stereo (tests/data/office_stereo.kb).
+tino_add_activities(tino_office_stereo_activities KB ${PROJECT_SOURCE_DIR}/tests/data/office_stereo.kb TASKS Corridor1:Room12 WEAK)
 tino_add_test(tino_mission_tests
   SOURCES main.cpp mission.cpp test_mission.cpp test_room13.cpp test_surveillance.cpp test_mail.cpp
-  LIBS tino_robot_runtime tino_sim_core tino_office_activities tino_mail_activities tino_patrol fmt::fmt
+          test_stereo_missions.cpp
+  LIBS tino_robot_runtime tino_sim_core tino_sim_camera tino_stereo_behaviors tino_office_activities
+       tino_office_stereo_activities tino_mail_activities tino_patrol fmt::fmt
   LABELS mission)
 # Each case runs a few to twenty seconds (more under ASan): a generous limit,
 # set on the cases doctest_discover_tests found (their list is defined by the

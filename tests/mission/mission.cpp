@@ -9,9 +9,12 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "behaviors/perception_thread.hpp"
 #include "pioneer/link.hpp"
 #include "robot/controller.hpp"
+#include "sim/camera_stream.hpp"
 #include "sim/sim_server.hpp"
+#include "stereo/stream_frame_source.hpp"
 #include "support/mission_speed.hpp"
 
 namespace tino::test {
@@ -98,6 +101,16 @@ MissionRun fly(const Mission& mission) {
   const double speed = test::mission_speed(mission.speed);
   server.speed = speed;
   server.log = quiet("sim");
+  const sim::StereoHeadGeometry head{};
+  std::optional<sim::CameraStream> camera;
+  if (mission.camera) {
+    sim::CameraStreamOptions camera_options;
+    camera_options.port = 0;
+    camera_options.log = quiet("camera");
+    camera.emplace(head, camera_options);
+    camera->start();
+    server.on_cycle = [&camera](const sim::Simulation& s) { camera->on_cycle(s); };
+  }
   sim::SimServer simulator(
       sim::Simulation(sim::World(map), *pioneer::find_robot_params("pion1m"), scenario_of(mission.world), options),
       server);
@@ -112,11 +125,31 @@ MissionRun fly(const Mission& mission) {
   REQUIRE(link.params());
 
   robot::Controller controller(map, *link.params(), {start.x_mm, start.y_mm, start.th_rad});
+  std::optional<behaviors::PerceptionThread> perception;
+  std::vector<sim::RangeLineDrawing> drawn;
+  MissionRun run;
+  if (camera) {
+    stereo::StreamSourceOptions source;
+    source.port = camera->port();
+    source.expected_width = head.width;
+    source.expected_height = head.height;
+    source.newest_only = true;
+    perception.emplace(std::make_unique<stereo::StreamFrameSource>(source), sim::true_calibration(head));
+    controller.attach_stereo(&*perception);
+    // Every second of robot time, the line the cycle took up, as the robot placed it.
+    controller.on_localised = [&](const behaviors::Lps& lps) {
+      if (perception->scan_cycle() != lps.cycle()) return;
+      ++run.range_lines;
+      if (lps.cycle() % 10 != 0) return;
+      sim::RangeLineDrawing line{lps.pose().point(), {}};
+      for (const behaviors::Local& point : perception->range_points()) line.points.push_back(lps.to_map(point));
+      drawn.push_back(std::move(line));
+    };
+  }
   robot::RunLimits limits;
   limits.max_cycles = static_cast<std::uint64_t>(mission.max_robot_s * 10);
   // Three times what the robot time needs at this speed, and never less than a minute (ASan, a loaded machine).
   limits.max_wall = std::chrono::seconds(60 + static_cast<int>(3 * mission.max_robot_s / speed));
-  MissionRun run;
   const double robot_began_s = simulator.snapshot().time_s;
   const auto began = std::chrono::steady_clock::now();
   run.report = robot::run_on_link(link, controller, mission.activity(), limits);
@@ -127,9 +160,11 @@ MissionRun fly(const Mission& mission) {
   std::string svg;
   simulator.with_simulation([&](sim::Simulation& s) {
     read_truth(s, run);
-    svg = sim::render_svg(s.world(), s.recorder(), s.params().radius_mm);
+    svg = sim::render_svg(s.world(), s.recorder(), s.params().radius_mm, drawn);
   });
   simulator.stop();
+  if (camera) camera->stop();  // the perception thread's read ends with the stream
+  perception.reset();
   std::ofstream(fmt::format("{}/tests/mission/{}.svg", TINO_BINARY_DIR, mission.name)) << svg;
   return run;
 }

@@ -47,6 +47,10 @@ struct Mission {
   double speed = 20;              // simulated seconds per wall second
   double max_robot_s = 400;       // the run stops itself after this much robot time
   std::uint64_t seed = 11;        // sonar noise and specular misses, as tino-sim runs by default
+  // The robot carries tino-sim's stereo head, streamed over TCP beside the
+  // protocol and ranged on its own thread (behaviors/perception_thread.hpp);
+  // the SVG shows its range lines.
+  bool camera = false;
 };
 
 struct MissionRun {
@@ -61,6 +65,7 @@ struct MissionRun {
   std::map<std::string, std::optional<bool>> truth;  // each sensed proposition's value in the simulator
   std::map<std::string, std::string> packages;       // package -> where it lies
   bool stalled = false;                              // the simulator refused a step into a wall
+  std::uint64_t range_lines = 0;                     // with the camera: lines the control cycle took up
 };
 
 // Silent unless TINO_TEST_LOG is set: then to stderr, each line after `prefix`.
