@@ -16,6 +16,8 @@ set(tino_exported_libraries
   tino_pioneer_protocol pioneer_protocol
   tino_pioneer pioneer
   tino_behaviors behaviors
+  tino_stereo stereo
+  tino_stereo_behaviors stereo_behaviors
   tino_localisation localisation
   tino_robot_runtime robot_runtime
   tino_knowledge knowledge
@@ -39,7 +41,7 @@ install(TARGETS ${tino_export_targets} ${tino_exported_programs} EXPORT TinoTarg
   ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
   LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
 # The headers keep their part folders (`#include "activity/activity.hpp"`).
-foreach(part geometry program activity executor map pioneer behaviors localisation robot knowledge)
+foreach(part geometry program activity executor map pioneer behaviors stereo localisation robot knowledge)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/runtime/${part} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/tino
           FILES_MATCHING PATTERN "*.hpp")
 endforeach()

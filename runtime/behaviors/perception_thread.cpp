@@ -30,7 +30,9 @@ void PerceptionThread::begin_cycle(std::uint64_t robot_cycle) {
   const bool new_line = published_.fault.empty();
   taken_ = std::move(published_);
   taken_count_ = published_count_;
-  if (new_line) cycle_ = robot_cycle;
+  if (!new_line) return;
+  cycle_ = robot_cycle;
+  ++lines_taken_;
 }
 
 }  // namespace tino::behaviors

@@ -43,9 +43,10 @@ class PerceptionThread final : public StereoHead {
   // The range line the current cycle reads (robot frame, metres), if any.
   const std::optional<stereo::RangeReading>& reading() const { return taken_.reading; }
 
-  // Frames ranged by the thread so far, and those the control cycle took up.
+  // Frames ranged by the thread so far, and the range lines the control
+  // cycle took up (fewer: a line superseded before a cycle began is skipped).
   std::uint64_t frames_ranged() const { return ranged_; }
-  std::uint64_t frames_taken() const { return taken_count_; }
+  std::uint64_t lines_taken() const { return lines_taken_; }
 
  private:
   void run(const std::stop_token& stop);
@@ -57,7 +58,8 @@ class PerceptionThread final : public StereoHead {
   std::atomic<std::uint64_t> ranged_{0};
   // The control cycle's side.
   StereoPercept taken_;
-  std::uint64_t taken_count_ = 0;
+  std::uint64_t taken_count_ = 0;  // published_count_ when last taken up
+  std::uint64_t lines_taken_ = 0;
   std::uint64_t cycle_ = 0;
   std::jthread thread_;  // last: it starts once everything it reads is built
 };

@@ -6,7 +6,7 @@ target_include_directories(tino_robot_runtime PUBLIC $<BUILD_INTERFACE:${PROJECT
 target_link_libraries(tino_robot_runtime PUBLIC tino_behaviors tino_executor tino_localisation tino_pioneer tino_program)
 
 add_library(tino_robot_program robot_program.cpp robot_activities.cpp)
-target_link_libraries(tino_robot_program PUBLIC tino_robot_runtime PRIVATE tino_replan CLI11::CLI11 fmt::fmt)
+target_link_libraries(tino_robot_program PUBLIC tino_robot_runtime PRIVATE tino_replan tino_stereo_behaviors CLI11::CLI11 fmt::fmt)
 
 # The thesis KBs whose bindings the standard vocabulary implements, compiled
 # by tinoc at build time; tests and examples link them too. robocup's

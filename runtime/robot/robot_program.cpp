@@ -10,6 +10,7 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "behaviors/perception_thread.hpp"
 #include "behaviors/standard_vocabulary.hpp"
 #include "pioneer/endpoint.hpp"
 #include "pioneer/link.hpp"
@@ -19,6 +20,8 @@
 #include "robot/link_runner.hpp"
 #include "robot/robot_activities.hpp"
 #include "replan/replanner.hpp"
+#include "stereo/calibration_file.hpp"
+#include "stereo/stream_frame_source.hpp"
 
 namespace tino::robot {
 
@@ -44,6 +47,22 @@ behaviors::Vocabulary robot_vocabulary(const RobotProgram& program) {
   return vocabulary;
 }
 
+// The stereo head: a FrameSource from `spec` and the head's calibration file.
+// tino-sim's stream (tcp:) is read for its newest frame only.
+std::unique_ptr<behaviors::PerceptionThread> open_camera(const std::string& spec, const std::string& calibration_file) {
+  stereo::StereoCalibration calibration = stereo::read_calibration(calibration_file);
+  std::unique_ptr<stereo::FrameSource> source;
+  if (auto stream = stereo::parse_stream_spec(spec)) {
+    stream->expected_width = calibration.image_width;
+    stream->expected_height = calibration.image_height;
+    stream->newest_only = true;
+    source = std::make_unique<stereo::StreamFrameSource>(*stream);
+  } else {
+    source = stereo::open_frame_source(spec);
+  }
+  return std::make_unique<behaviors::PerceptionThread>(std::move(source), std::move(calibration));
+}
+
 std::optional<behaviors::Pose> parse_pose(const std::string& text) {
   std::istringstream in(text);
   double x = 0, y = 0, th = 0;
@@ -57,6 +76,7 @@ std::optional<behaviors::Pose> parse_pose(const std::string& text) {
 int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   CLI::App app{program.name + ": run a generated activity on a Pioneer or tino-sim"};
   std::string robot_uri = "tcp:127.0.0.1:8101", map_file = program.default_map, activity_name, start_text;
+  std::string camera_spec, camera_calibration;
   double max_time_s = 600, connect_timeout_s = 10, lost_timeout_s = 0.5;
   bool list = false, quiet = false, no_replan = false;
   app.add_option("-r,--robot", robot_uri, "serial:/dev/ttyS0[@baud] or tcp:host:port")->capture_default_str();
@@ -68,6 +88,10 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   app.add_option("--timeout", connect_timeout_s, "seconds to wait for the connection")->capture_default_str();
   app.add_option("--lost-timeout", lost_timeout_s, "seconds without a SIP before the link is lost and the robot stopped")
       ->capture_default_str();
+  auto* camera_option = app.add_option("--camera", camera_spec,
+                                       "the stereo head: tcp:HOST:PORT (tino-sim --camera-port), files:..., v4l2:L,R");
+  app.add_option("--camera-calibration", camera_calibration, "the head's calibration file (tino_stereo_calib, tino-sim --camera-calibration)")
+      ->needs(camera_option);
   app.add_flag("--list", list, "list the activities this program knows (as KB:NAME) and exit");
   app.add_flag("-q,--quiet", quiet, "print only the outcome");
   app.add_flag("--no-replan", no_replan, "run the generated plan as it is: no monitoring, no replanning");
@@ -134,6 +158,17 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
   }
 
   if (std::string why; !pioneer::parse_endpoint(robot_uri, why)) return fail(program, "--robot " + why);
+  // The camera runs on its own thread (the control cycle never waits on a
+  // frame); a camera that fails later fails the stereo behaviors, with its reason.
+  std::unique_ptr<behaviors::PerceptionThread> camera;
+  if (!camera_spec.empty()) {
+    if (camera_calibration.empty()) return fail(program, "--camera needs --camera-calibration FILE (the head's calibration)");
+    try {
+      camera = open_camera(camera_spec, camera_calibration);
+    } catch (const std::exception& e) {
+      return fail(program, fmt::format("--camera {}: {}", camera_spec, e.what()));
+    }
+  }
   const program::Interrupts interrupts;
   pioneer::LinkOptions options;
   options.uri = robot_uri;
@@ -171,6 +206,7 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
     };
   }
   Controller controller(map, *vocabulary, *params, start, hooks);
+  if (camera) controller.attach_stereo(camera.get());
   if (replanner) {
     controller.on_localised = [&](const behaviors::Lps& lps) {
       replanner->observe_pose(lps.pose().point(), controller.executor().cycle() + 1);  // the cycle about to step
@@ -189,6 +225,9 @@ int run_robot_program(int argc, char** argv, const RobotProgram& program) {
 
   const auto pose = controller.lps().pose();
   link.close();
+  if (camera && !quiet)
+    fmt::print("camera: {} range lines taken up in {} cycles{}\n", camera->lines_taken(), report.cycles,
+               camera->fault().empty() ? "" : "; " + camera->fault());
   if (report.stop == StopReason::interrupted)
     fmt::print(stderr, "{}: signal {}: the robot is stopped, its motors disabled and the link closed\n", program.name,
                interrupts.signal());

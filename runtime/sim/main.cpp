@@ -20,6 +20,7 @@
 #include "sim/camera_stream.hpp"
 #include "sim/recorder.hpp"
 #include "sim/sim_server.hpp"
+#include "stereo/calibration_file.hpp"
 
 namespace {
 
@@ -105,6 +106,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--camera-height", head.height_m, "camera height above the floor (m)")->capture_default_str();
   app.add_option("--camera-tilt", camera_tilt_deg, "camera tilt, degrees downward")->capture_default_str();
+  std::string camera_calibration_out;
+  app.add_option("--camera-calibration", camera_calibration_out,
+                 "write the head's calibration (what a perfect calibration gives) to this file, for tino-robot --camera");
   app.add_option("--camera-k1", camera_k1, "radial distortion k1 of both lenses (thesis model, barrel > 0)")
       ->capture_default_str();
   try {
@@ -135,6 +139,7 @@ int main(int argc, char** argv) {
   if (no_tcp && !server.pty) return fail("with --no-tcp, give --pty, or nothing can connect");
   if (no_tcp && specs.size() > 1) return fail("--no-tcp with several robots: only the first has a pseudo-terminal");
 
+  if (!camera_calibration_out.empty() && camera_port < 0) return fail("--camera-calibration needs --camera-port");
   std::unique_ptr<sim::CameraStream> camera;
   if (camera_port >= 0) {
     const auto x = camera_size.find('x');
@@ -157,6 +162,13 @@ int main(int argc, char** argv) {
       return fail(e.what());
     }
     server.on_cycle = [&camera](const sim::Simulation& s) { camera->on_cycle(s); };
+    if (!camera_calibration_out.empty()) {
+      try {
+        stereo::write_calibration(camera_calibration_out, sim::true_calibration(head));
+      } catch (const std::exception& e) {
+        return fail(fmt::format("--camera-calibration {}: {}", camera_calibration_out, e.what()));
+      }
+    }
     fmt::print("tino-sim: camera {}x{} streaming on tcp:{}:{}\n", head.width, head.height, server.host, camera->port());
   }
 

@@ -21,7 +21,8 @@ add_library(tino_stereo
   sense_light.cpp
   sense_corridor.cpp
 )
-target_include_directories(tino_stereo PUBLIC ${PROJECT_SOURCE_DIR}/runtime ${OpenCV_INCLUDE_DIRS})
+target_include_directories(tino_stereo PUBLIC $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/runtime> $<INSTALL_INTERFACE:include/tino>
+                                             ${OpenCV_INCLUDE_DIRS})
 # calib3d holds cv::StereoBM; videoio the V4L2 frame source.
 target_link_libraries(tino_stereo PUBLIC opencv_core opencv_imgproc opencv_calib3d opencv_imgcodecs opencv_videoio
   PRIVATE fmt::fmt nlohmann_json::nlohmann_json)

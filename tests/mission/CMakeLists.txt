@@ -32,3 +32,12 @@ add_dependencies(tino_robot_tool_tests tino-robot)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/robot_tool_timeouts.cmake
   "if(DEFINED tino_robot_tool_tests_TESTS)\n  set_tests_properties(\${tino_robot_tool_tests_TESTS} PROPERTIES TIMEOUT 240)\nendif()\n")
 set_property(DIRECTORY APPEND PROPERTY TEST_INCLUDE_FILES ${CMAKE_CURRENT_BINARY_DIR}/robot_tool_timeouts.cmake)
+
+# A tino_add_robot program with the stereo KB, and its --camera option on
+# tino-sim's camera stream.
+tino_add_robot(tino-stereo-robot ACTIVITIES tino_office_stereo_activities DEFAULT_MAP ${PROJECT_SOURCE_DIR}/kb/office.map)
+tino_add_test(tino_robot_camera_tests
+  SOURCES main.cpp test_robot_camera.cpp
+  LIBS tino_sim_camera tino_stereo
+  LABELS mission stereo)
+add_dependencies(tino_robot_camera_tests tino-stereo-robot)
