@@ -12,6 +12,7 @@ endif()
 # SenseDoorStereo (and the stereo head behind it) against the simulator's truth, in lock-step.
 tino_add_test(tino_stereo_behavior_tests
   SOURCES test_main.cpp test_sense_door_stereo.cpp test_detect_light_camera.cpp test_stereo_avoidance.cpp
+          test_perception_thread.cpp
   LIBS tino_robot_runtime tino_stereo_behaviors tino_sim_camera fmt::fmt
   LABELS stereo sim behaviors)
 
