@@ -43,10 +43,11 @@ TEST_CASE("perception thread: the control cycle never waits on a frame, and a st
   behaviors::PerceptionThread head(slow_camera(simulation, 150ms, 3, delivered), sim::true_calibration({}));
   CHECK(head.scan_cycle() == 0);
   CHECK(head.fault().empty());
-  // 100 cycles of 5 ms (a 20x simulator): none may block on the 150 ms frames.
+  // Cycles of 5 ms (a 20x simulator) until the first line (at most 10 s:
+  // the sanitizers range slowly): none may block on the 150 ms frames.
   std::uint64_t first_line = 0;
   double slowest_us = 0;
-  for (std::uint64_t cycle = 1; cycle <= 100 && head.fault().empty(); ++cycle) {
+  for (std::uint64_t cycle = 1; cycle <= 2000 && !first_line && head.fault().empty(); ++cycle) {
     const auto t0 = std::chrono::steady_clock::now();
     head.begin_cycle(cycle);
     slowest_us = std::max(slowest_us, std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
@@ -60,7 +61,7 @@ TEST_CASE("perception thread: the control cycle never waits on a frame, and a st
   CHECK(head.lines_taken() <= 3);
   CHECK_FALSE(head.range_points().empty());
   // After three frames the camera gives none: the fault names it, and stays.
-  for (int i = 0; i < 200 && head.fault().empty(); ++i) {
+  for (int i = 0; i < 2000 && head.fault().empty(); ++i) {
     std::this_thread::sleep_for(5ms);
     head.begin_cycle(200 + i);
   }
