@@ -21,6 +21,7 @@
 #include "sim/camera_stream.hpp"
 #include "sim/recorder.hpp"
 #include "sim/sim_server.hpp"
+#include "stereo/calibration_file.hpp"
 
 namespace {
 
@@ -63,7 +64,7 @@ int main(int argc, char** argv) {
   using namespace tino;
   CLI::App app{"tino-sim: a simulated Pioneer robot speaking the robot-server protocol"};
   std::string map_file = "kb/office.map", subclass = "pion1m", name = "tino-sim", svg, trace, start;
-  std::vector<std::string> doors, door_changes, obstacles, robots, lights, light_changes, packages;
+  std::vector<std::string> doors, door_changes, obstacles, panels, robots, lights, light_changes, packages;
   sim::ServerOptions server;
   sim::SimulationOptions options;
   double duration = 0;
@@ -84,6 +85,7 @@ int main(int argc, char** argv) {
   app.add_option("--door", doors, "initial door state, e.g. Door4=closed (all doors start open)");
   app.add_option("--door-change", door_changes, "door change at a simulated time, e.g. 30:Door4=closed");
   app.add_option("--obstacle", obstacles, "a box the map does not know: x1,y1,x2,y2 (mm)");
+  app.add_option("--panel", panels, "a thin panel the map does not know, at any angle: x1,y1,x2,y2 (mm)");
   app.add_option("--light", lights, "initial light state of a room, e.g. Room10=on (default: the map's, else off)");
   app.add_option("--light-change", light_changes, "light change at a simulated time, e.g. 30:Room10=off");
   app.add_option("--package", packages, "put a package in a room, e.g. Package1=Room12 (declares it if new)");
@@ -105,6 +107,9 @@ int main(int argc, char** argv) {
       ->capture_default_str();
   app.add_option("--camera-height", head.height_m, "camera height above the floor (m)")->capture_default_str();
   app.add_option("--camera-tilt", camera_tilt_deg, "camera tilt, degrees downward")->capture_default_str();
+  std::string camera_calibration_out;
+  app.add_option("--camera-calibration", camera_calibration_out,
+                 "write the head's calibration (what a perfect calibration gives) to this file, for tino-robot --camera");
   app.add_option("--camera-k1", camera_k1, "radial distortion k1 of both lenses (thesis model, barrel > 0)")
       ->capture_default_str();
   try {
@@ -135,6 +140,7 @@ int main(int argc, char** argv) {
   if (no_tcp && !server.pty) return fail("with --no-tcp, give --pty, or nothing can connect");
   if (no_tcp && specs.size() > 1) return fail("--no-tcp with several robots: only the first has a pseudo-terminal");
 
+  if (!camera_calibration_out.empty() && camera_port < 0) return fail("--camera-calibration needs --camera-port");
   std::unique_ptr<sim::CameraStream> camera;
   if (camera_port >= 0) {
     const auto x = camera_size.find('x');
@@ -157,6 +163,13 @@ int main(int argc, char** argv) {
       return fail(e.what());
     }
     server.on_cycle = [&camera](const sim::Simulation& s) { camera->on_cycle(s); };
+    if (!camera_calibration_out.empty()) {
+      try {
+        stereo::write_calibration(camera_calibration_out, sim::true_calibration(head));
+      } catch (const std::exception& e) {
+        return fail(fmt::format("--camera-calibration {}: {}", camera_calibration_out, e.what()));
+      }
+    }
     fmt::print("tino-sim: camera {}x{} streaming on tcp:{}:{}\n", head.width, head.height, server.host, camera->port());
   }
 
@@ -175,6 +188,11 @@ int main(int argc, char** argv) {
     auto box = sim::parse_obstacle(o, error);
     if (!box) return fail(error);
     scenario.obstacles.push_back(*box);
+  }
+  for (const auto& p : panels) {
+    auto panel = sim::parse_panel(p, error);
+    if (!panel) return fail(error);
+    scenario.panels.push_back(*panel);
   }
   for (const auto& l : lights) {
     auto setting = sim::parse_light_setting(l, error);
