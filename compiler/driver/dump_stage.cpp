@@ -6,6 +6,14 @@
 
 namespace tino::driver {
 
+std::optional<DumpStage> dump_stage_named(std::string_view name) {
+  if (name == "ast") return DumpStage::ast;
+  if (name == "model") return DumpStage::model;
+  if (name == "tbox") return DumpStage::tbox;
+  if (name == "normal-forms") return DumpStage::normal_forms;
+  return std::nullopt;
+}
+
 namespace {
 
 std::string position(const SourceManager& sources, const SourceLoc& loc) {

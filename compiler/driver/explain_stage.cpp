@@ -16,8 +16,8 @@ constexpr std::string_view origin = "--explain";
 
 class QueryRun {
  public:
-  QueryRun(Compilation& compilation, const kb::Expr& init, std::size_t max_states)
-      : compilation_(compilation), model_(compilation.model()), init_(init), foe_(compilation.foe_from(init, max_states)) {}
+  QueryRun(pipeline::Session& session, pipeline::Extension& extension, const kb::Expr& init)
+      : session_(session), extension_(extension), model_(extension.model()), init_(init), foe_(extension.from(session, init)) {}
 
   std::string answer(const std::string& text) {
     explain::QueryError error;
@@ -25,10 +25,10 @@ class QueryRun {
     if (!query) return fail(error);
     auto path = path_of(*query);
     if (!path) return {};
-    explain::Replay replay(compilation_.reasoner(), init_);
+    explain::Replay replay(extension_.reasoner(), init_);
     const std::size_t taken = replay.follow(*path);
     std::vector<std::string> names = foe_names(replay, *path);
-    const explain::Renderer renderer(model_, compilation_.sources(), names, init_.loc);
+    const explain::Renderer renderer(model_, session_.sources(), names, init_.loc);
     if (taken < path->size()) return cannot_take(text, replay, renderer, (*path)[taken]);
 
     std::string out = fmt::format("--explain {}: {}", text, names.back());
@@ -41,7 +41,7 @@ class QueryRun {
     }
     const std::size_t last = replay.states().size() - 1;
     if (auto concept_id = model_.find_concept(query->target)) {
-      if (replay.last().knows(compilation_.reasoner(), *concept_id)) {
+      if (replay.last().knows(extension_.reasoner(), *concept_id)) {
         return out + renderer.tree(explain::derive(replay, last, *concept_id));
       }
       return out + renderer.absence(explain::absence(replay, last, *concept_id), last, *concept_id);
@@ -59,7 +59,7 @@ class QueryRun {
 
  private:
   std::string fail(const explain::QueryError& error) {
-    Diagnostic& d = compilation_.diagnostics().error(fmt::format("{}: {}", origin, error.message));
+    Diagnostic& d = session_.diagnostics().error(fmt::format("{}: {}", origin, error.message));
     if (!error.help.empty()) d.help(error.help);
     return {};
   }
@@ -75,7 +75,7 @@ class QueryRun {
       const foe::StateId id = *query.state_number;
       if (id >= foe_.size() && !foe_.problem()) foe_.build_all();
       if (id >= foe_.size() && foe_.problem()) {
-        report_foe_problem(foe_, init_, compilation_.sources(), compilation_.diagnostics());
+        pipeline::report_foe_problem(foe_, init_, session_.sources(), session_.diagnostics());
         return std::nullopt;
       }
       if (id >= foe_.size()) {
@@ -112,14 +112,14 @@ class QueryRun {
       }
       names[i] = foe::Foe::state_name(*at);
       if (foe_.state(*at).knowledge.description != replay.states()[i].knowledge.description) {
-        compilation_.diagnostics()
+        session_.diagnostics()
             .error(fmt::format("internal: the replayed state {} differs from the FOE's", names[i]))
             .with_category(ErrorCategory::internal);
       }
     }
     if (foe_.problem() && !reported_) {
       reported_ = true;
-      report_foe_problem(foe_, init_, compilation_.sources(), compilation_.diagnostics());
+      pipeline::report_foe_problem(foe_, init_, session_.sources(), session_.diagnostics());
     }
     return names;
   }
@@ -138,7 +138,7 @@ class QueryRun {
     const std::size_t last = replay.states().size() - 1;
     const kb::ActionId action = *model_.roles[role].action;
     const explain::Executability why = explain::executability(replay, last, action);
-    Diagnostic& d = compilation_.diagnostics().error(
+    Diagnostic& d = session_.diagnostics().error(
         fmt::format("{} {}: `{}` cannot be taken in {}", origin, escape_for_terminal(text), model_.role_name(role),
                     renderer.state_name(last)));
     if (why.already_known) {
@@ -151,7 +151,8 @@ class QueryRun {
     return {};
   }
 
-  Compilation& compilation_;
+  pipeline::Session& session_;
+  pipeline::Extension& extension_;
   const kb::Model& model_;
   const kb::Expr& init_;
   foe::Foe& foe_;
@@ -160,10 +161,10 @@ class QueryRun {
 
 }  // namespace
 
-std::string explain_queries(Compilation& compilation, const std::vector<std::string>& queries, const kb::Expr& init,
-                            std::size_t max_states) {
-  PhaseTimer timer(compilation, "explain");
-  QueryRun run(compilation, init, max_states);
+std::string explain_queries(pipeline::Session& session, pipeline::Extension& extension,
+                            const std::vector<std::string>& queries, const kb::Expr& init) {
+  pipeline::PhaseTimer timer(session, "explain");
+  QueryRun run(session, extension, init);
   std::string out;
   for (const std::string& query : queries) {
     std::string answer = run.answer(query);

@@ -10,13 +10,14 @@
 #include <string>
 #include <vector>
 
-#include "driver/compilation.hpp"
+#include "pipeline/extension.hpp"
+#include "pipeline/session.hpp"
 
 namespace tino::driver {
 
 // The explanations, one after the other, for standard output; errors (a bad
-// query, an action a path cannot take) go to the compilation's diagnostics.
-std::string explain_queries(Compilation& compilation, const std::vector<std::string>& queries, const kb::Expr& init,
-                            std::size_t max_states);
+// query, an action a path cannot take) go to the session's diagnostics.
+std::string explain_queries(pipeline::Session& session, pipeline::Extension& extension,
+                            const std::vector<std::string>& queries, const kb::Expr& init);
 
 }  // namespace tino::driver

@@ -14,23 +14,24 @@
 
 namespace tino::driver {
 
-PlanningStage::PlanningStage(Compilation& compilation, std::string kb_name, std::string kb_path)
-    : compilation_(compilation), kb_name_(std::move(kb_name)), kb_path_(std::move(kb_path)) {}
+PlanningStage::PlanningStage(pipeline::Session& session, pipeline::Extension& extension, std::string kb_name,
+                             std::string kb_path)
+    : session_(session), extension_(extension), kb_name_(std::move(kb_name)), kb_path_(std::move(kb_path)) {}
 
 std::vector<PlannedGoal> PlanningStage::run(std::vector<GoalRequest> requests, const std::optional<kb::Expr>& default_init,
-                                            PlanPolicy policy, std::size_t max_states) {
-  PhaseTimer timer(compilation_, "plan");
+                                            PlanPolicy policy) {
+  pipeline::PhaseTimer timer(session_, "plan");
   std::vector<PlannedGoal> planned;
-  worlds_ = std::make_unique<planner::WorldModel>(compilation_.reasoner());
+  worlds_ = std::make_unique<planner::WorldModel>(extension_.reasoner());
   if (worlds_->error()) {
-    compilation_.diagnostics().error(*worlds_->error());
+    session_.diagnostics().error(*worlds_->error());
     return planned;
   }
   std::map<std::string, int> seen_names;
   for (GoalRequest& request : requests) {
     const std::optional<kb::Expr>& init = request.from ? request.from : default_init;
     if (!init) {
-      compilation_.diagnostics().error(
+      session_.diagnostics().error(
           fmt::format("goal `{}` has no initial state: the KB has no `init`; give one with --init or --task FROM:GOAL",
                       request.goal_text));
       continue;
@@ -38,7 +39,7 @@ std::vector<PlannedGoal> PlanningStage::run(std::vector<GoalRequest> requests, c
     if (request.name.empty()) request.name = derive_name(request, *init);
     // Activities are named after their goals: repeated names get a suffix.
     if (int count = ++seen_names[request.name]; count > 1) request.name += fmt::format("_{}", count);
-    if (auto result = plan_one(request, *init, policy, max_states)) planned.push_back(std::move(*result));
+    if (auto result = plan_one(request, *init, policy)) planned.push_back(std::move(*result));
   }
   return planned;
 }
@@ -48,9 +49,9 @@ std::vector<PlannedGoal> PlanningStage::run(std::vector<GoalRequest> requests, c
 // Corridor1. A disjunctive goal keeps its structure:
 // Know_Lab_or_Store_and_OpenDoor5 for Lab ⊔ (Store ⊓ OpenDoor5).
 std::string PlanningStage::derive_name(const GoalRequest& request, const kb::Expr& init) {
-  reasoner::Reasoner& reasoner = compilation_.reasoner();
+  reasoner::Reasoner& reasoner = extension_.reasoner();
   const reasoner::NormalForm& initial = reasoner.store().get(reasoner.normalize(init));
-  const kb::Model& model = compilation_.model();
+  const kb::Model& model = extension_.model();
   auto name_of = [&](const kb::Expr& alternative, std::string_view separator) {
     std::vector<std::string> added, all;
     for (kb::ConceptId c : alternative.atoms) {
@@ -66,29 +67,28 @@ std::string PlanningStage::derive_name(const GoalRequest& request, const kb::Exp
   return fmt::format("Know_{}", fmt::join(alternatives, "_or_"));
 }
 
-std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy,
-                                                   std::size_t max_states) {
+std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy) {
   auto start = std::chrono::steady_clock::now();
-  reasoner::Reasoner& reasoner = compilation_.reasoner();
-  DiagnosticEngine& diagnostics = compilation_.diagnostics();
+  reasoner::Reasoner& reasoner = extension_.reasoner();
+  DiagnosticEngine& diagnostics = session_.diagnostics();
   planner::PlanRequest plan_request;
   plan_request.kb_name = kb_name_;
   plan_request.kb_path = kb_path_;
   plan_request.goal_name = request.name;
   plan_request.goal_text = request.goal_text;
-  plan_request.init_text = request.from ? request.from_text : kb::to_string(compilation_.model(), init);
+  plan_request.init_text = request.from ? request.from_text : kb::to_string(extension_.model(), init);
   for (const kb::Expr& alternative : request.goal) plan_request.goals.push_back(reasoner.normalize(alternative));
   plan_request.init = reasoner.store().get(reasoner.normalize(init));
 
   // Goals from the same initial state share the run's FOE: it does not
   // depend on the goal, and each search builds only what it reaches.
-  foe::Foe& foe = compilation_.foe_from(init, max_states);
+  foe::Foe& foe = extension_.from(session_, init);
   planner::Planner search(foe, plan_request.goals, *worlds_);
   planner::Value value;
   std::optional<planner::PlanTree> tree = foe.problem() ? std::nullopt : search.plan(0, value);
   if (!tree) {
     // The FOE stopped: a clash or the state limit.
-    if (foe.problem()) report_foe_problem(foe, init, compilation_.sources(), diagnostics);
+    if (foe.problem()) pipeline::report_foe_problem(foe, init, session_.sources(), diagnostics);
     return std::nullopt;
   }
   if (value.success <= 0) {
@@ -152,8 +152,8 @@ std::optional<PlannedGoal> PlanningStage::plan_one(const GoalRequest& request, c
 // known can be reached (the whole FOE from this initial state is built).
 void PlanningStage::explain_no_plan(const GoalRequest& request, const kb::Expr& init, foe::Foe& foe,
                                     const std::vector<reasoner::NfId>& goals) {
-  DiagnosticEngine& diagnostics = compilation_.diagnostics();
-  const kb::Model& model = compilation_.model();
+  DiagnosticEngine& diagnostics = session_.diagnostics();
+  const kb::Model& model = extension_.model();
   Diagnostic& d = diagnostics.error(fmt::format("no plan reaches `{}`", request.goal_text), request.goal.front().loc);
   d.category = ErrorCategory::no_plan;
   if (!foe.build_all()) {
@@ -186,7 +186,7 @@ void PlanningStage::explain_no_plan(const GoalRequest& request, const kb::Expr& 
 // concepts known, then the fewest actions from init; and, for each concept
 // it lacks, what could conclude it and what the state lacks for that.
 void PlanningStage::explain_closest_state(Diagnostic& d, const GoalRequest& request, const kb::Expr& init, foe::Foe& foe) {
-  const kb::Model& model = compilation_.model();
+  const kb::Model& model = extension_.model();
   reasoner::Reasoner& reasoner = foe.reasoner();
   // Breadth first: the fewest actions from init, and the path there.
   std::vector<std::optional<std::pair<foe::StateId, kb::RoleId>>> reached_from(foe.size());
@@ -235,7 +235,7 @@ void PlanningStage::explain_closest_state(Diagnostic& d, const GoalRequest& requ
                        path.empty() ? std::string("the initial state") : fmt::format("from init by {}", fmt::join(roles, ", ")),
                        fmt::join(known, ", "), fmt::join(missing, ", ")));
   }
-  const explain::Renderer renderer(model, compilation_.sources(), names, init.loc);
+  const explain::Renderer renderer(model, session_.sources(), names, init.loc);
   for (kb::ConceptId c : best_alternative->atoms) {
     if (!closest.knows(reasoner, c)) explain::explain_absence(d, replay, renderer, replay.states().size() - 1, c, 3);
   }

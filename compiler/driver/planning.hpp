@@ -8,7 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "driver/compilation.hpp"
+#include "pipeline/extension.hpp"
+#include "pipeline/session.hpp"
 #include "plan/plan.hpp"
 #include "planner/world_model.hpp"
 
@@ -44,22 +45,24 @@ struct PlannedGoal {
 
 class PlanningStage {
  public:
-  PlanningStage(Compilation& compilation, std::string kb_name, std::string kb_path);
+  // Plans on the run's FOEs (one per initial state, shared with the later
+  // stages), reporting into `session`.
+  PlanningStage(pipeline::Session& session, pipeline::Extension& extension, std::string kb_name, std::string kb_path);
 
   // Plans every request; reports errors (no plan, not strong under --strong,
-  // a plan that fails validation) into the compilation's diagnostics.
+  // a plan that fails validation) into the session's diagnostics.
   std::vector<PlannedGoal> run(std::vector<GoalRequest> requests, const std::optional<kb::Expr>& default_init,
-                               PlanPolicy policy, std::size_t max_states);
+                               PlanPolicy policy);
 
  private:
-  std::optional<PlannedGoal> plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy,
-                                      std::size_t max_states);
+  std::optional<PlannedGoal> plan_one(const GoalRequest& request, const kb::Expr& init, PlanPolicy policy);
   std::string derive_name(const GoalRequest& request, const kb::Expr& init);
   void explain_no_plan(const GoalRequest& request, const kb::Expr& init, foe::Foe& foe,
                        const std::vector<reasoner::NfId>& goals);
   void explain_closest_state(Diagnostic& d, const GoalRequest& request, const kb::Expr& init, foe::Foe& foe);
 
-  Compilation& compilation_;
+  pipeline::Session& session_;
+  pipeline::Extension& extension_;
   std::string kb_name_, kb_path_;
   std::unique_ptr<planner::WorldModel> worlds_;
 };

@@ -37,8 +37,8 @@ Planned plan_for(const char* kb, const std::string& goal, const std::string& fro
     request.from = c.resolve_expression("<test>", from);
     REQUIRE(request.from);
   }
-  tino::driver::PlanningStage stage(c, std::filesystem::path(kb).stem().string(), kb);
-  p.plans = stage.run({request}, c.model().init, policy, 1'000'000);
+  tino::driver::PlanningStage stage(c.session(), c.extension(1'000'000), std::filesystem::path(kb).stem().string(), kb);
+  p.plans = stage.run({request}, c.model().init, policy);
   return p;
 }
 

@@ -40,8 +40,8 @@ Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& f
     request.from = c->resolve_expression("<test>", from);
     REQUIRE(request.from);
   }
-  tino::driver::PlanningStage stage(*c, "test", "test.kb");
-  auto plans = stage.run({request}, c->model().init, tino::driver::PlanPolicy::weak, 1'000'000);
+  tino::driver::PlanningStage stage(c->session(), c->extension(1'000'000), "test", "test.kb");
+  auto plans = stage.run({request}, c->model().init, tino::driver::PlanPolicy::weak);
   REQUIRE_MESSAGE(plans.size() == 1, c->diagnostics().render());
   Planned out{std::move(plans.front()), {}};
   out.pddl = tino::fond::emit_fond_pddl(c->reasoner(), out.plan.init, out.plan.goals, "test", {"test.kb", goal, from, 20'000, skip_irrelevant_sensing});
