@@ -176,11 +176,14 @@ bool add_plan_outputs(const std::vector<driver::PlannedGoal>& planned, const Opt
     } else if (kind == "json") {
       // always written
     } else if (kind == "fond-pddl") {
-      // One domain and problem per goal: the domain depends on the initial state.
+      // One domain and problem per goal: the domain depends on the initial
+      // state. Typed where the KB's families allow it.
+      const fond::FamilyInstances families(reasoned.elaborated().parsed().ast, session.sources());
       for (const driver::PlannedGoal& p : planned) {
         try {
-          fond::FondPddl pddl = fond::emit_fond_pddl(reasoned.reasoner(), p.init, p.goals, p.plan.goal_name,
-                                                     {p.plan.kb_path, p.plan.goal_text, p.plan.init_text});
+          fond::FondOptions fond_options{p.plan.kb_path, p.plan.goal_text, p.plan.init_text};
+          fond_options.families = &families;
+          fond::FondPddl pddl = fond::emit_fond_pddl(reasoned.reasoner(), p.init, p.goals, p.plan.goal_name, fond_options);
           files.add(fmt::format("{}_{}.domain.pddl", kb_name, p.plan.goal_name), std::move(pddl.domain));
           files.add(fmt::format("{}_{}.problem.pddl", kb_name, p.plan.goal_name), std::move(pddl.problem));
         } catch (const fond::FondError& error) {

@@ -19,6 +19,10 @@
 // - The static closure (TBox, Horn rules, ⊔ rules) is compiled into the
 //   effects: no derived predicates, no disjunction anywhere (PRP's subset).
 // - Costs: `:action-costs`; priors appear in comments only.
+// - Typed where the KB's families allow it (FondOptions::families): a
+//   family's concepts are one predicate over objects, and its actions, when
+//   their text is the same once their rows are parameters, one schema over a
+//   static predicate that lists the rows (typed_layout.hpp).
 // The output is deterministic byte for byte.
 
 #include <cstddef>
@@ -26,6 +30,7 @@
 #include <string_view>
 #include <vector>
 
+#include "fond/families.hpp"
 #include "fond/horn_model.hpp"  // FondError
 #include "reasoner/reasoner.hpp"
 
@@ -34,8 +39,10 @@ namespace tino::fond {
 struct FondPddl {
   std::string domain;
   std::string problem;
-  std::size_t fluents = 0;
-  std::size_t actions = 0;
+  std::size_t fluents = 0;         // ground: (k-Room Room-12) counts once per object
+  std::size_t actions = 0;         // ground
+  std::size_t action_schemas = 0;  // (:action ...) blocks written: `actions` unless typed
+  bool typed = false;              // some family was written as one schema
 };
 
 struct FondOptions {
@@ -49,6 +56,9 @@ struct FondOptions {
   // Leave out sensing actions whose proposition the goal cannot depend on, as
   // tinoc's planner does (off: the whole FOE, for tests that compare with it).
   bool skip_irrelevant_sensing = true;
+  // The KB's families (from its AST): with them, the typed encoding where a
+  // family's members agree; without (or when none agree), the 0-ary one.
+  const FamilyInstances* families = nullptr;
 };
 
 // Throws FondError (a clear, user-facing message) for a KB whose FOE clashes

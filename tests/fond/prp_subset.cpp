@@ -69,6 +69,17 @@ class Checker {
     }
   }
 
+  void parameters(const SExpr& list, const std::string& name, const std::set<std::string>& types) {
+    for (std::size_t i = 0; i < list.items.size(); i += 3) {
+      const bool typed = i + 2 < list.items.size() && list.items[i].atom.starts_with("?") && list.items[i + 1].atom == "-";
+      if (!typed) {
+        problems.push_back(name + ": a parameter without its type");
+        return;
+      }
+      if (!types.count(list.items[i + 2].atom)) problems.push_back(name + ": undeclared type " + list.items[i + 2].atom);
+    }
+  }
+
   static std::string describe(const SExpr& e) {
     if (!e.is_list()) return e.atom;
     std::string out = "(";
@@ -90,7 +101,13 @@ std::vector<std::string> prp_subset_violations(const std::string& domain_text, c
 
   static const std::set<std::string> accepted_requirements = {
       ":strips", ":typing", ":equality", ":non-deterministic", ":negative-preconditions", ":conditional-effects", ":action-costs"};
-  std::set<std::string> names;
+  std::set<std::string> names, types{"object"};
+  for (const SExpr& section : domain[0].items) {
+    if (!is(section, ":types")) continue;
+    for (std::size_t i = 1; i < section.items.size(); ++i) {
+      if (section.items[i].atom != "-") types.insert(section.items[i].atom);
+    }
+  }
   for (const SExpr& section : domain[0].items) {
     if (!section.is_list() || section.items.empty()) continue;
     const std::string& head = section.items[0].atom;
@@ -111,7 +128,9 @@ std::vector<std::string> prp_subset_violations(const std::string& domain_text, c
         const std::string& key = section.items[i].atom;
         if (key == ":precondition") check.conjunction_of_literals(section.items[i + 1], name + " precondition");
         if (key == ":effect") check.effect(section.items[i + 1], name + " effect", false);
-        if (key == ":parameters" && !section.items[i + 1].items.empty()) check.problems.push_back(name + ": parameters");
+        // translate.py instantiates typed schemas itself: parameters must be
+        // typed (`?x - t`), each type declared.
+        if (key == ":parameters") check.parameters(section.items[i + 1], name, types);
       }
     } else if (head != "domain" && head != ":predicates" && head != ":functions" && head != ":types" && head != ":constants") {
       check.problems.push_back("domain section " + head);

@@ -7,8 +7,12 @@
 
 #include <doctest/doctest.h>
 
+#include <fmt/format.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <map>
+#include <set>
 
 #include "driver/planning.hpp"
 #include "fond_solver.hpp"
@@ -16,6 +20,7 @@
 #include "generator/office_building.hpp"
 #include "pddl_interpreter.hpp"
 #include "planner/world_model.hpp"
+#include "pddl_grounder.hpp"
 #include "prp_subset.hpp"
 
 using tino::test::Compiled;
@@ -31,7 +36,8 @@ struct Planned {
 };
 
 // tinoc's plan for `goal` (from `from`, else the KB's init) and the export of the same problem.
-Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& from, bool skip_irrelevant_sensing = true) {
+Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& from, bool skip_irrelevant_sensing = true,
+                      const tino::fond::FamilyInstances* families = nullptr) {
   REQUIRE_MESSAGE(c.ok, c.diagnostics);
   auto goal_expr = c->resolve_goal("<test>", goal);
   REQUIRE(goal_expr);
@@ -44,7 +50,8 @@ Planned plan_and_emit(Compiled& c, const std::string& goal, const std::string& f
   auto plans = stage.run({request}, c->model().init, tino::driver::PlanPolicy::weak);
   REQUIRE_MESSAGE(plans.size() == 1, c->diagnostics().render());
   Planned out{std::move(plans.front()), {}};
-  out.pddl = tino::fond::emit_fond_pddl(c->reasoner(), out.plan.init, out.plan.goals, "test", {"test.kb", goal, from, 20'000, skip_irrelevant_sensing});
+  out.pddl = tino::fond::emit_fond_pddl(c->reasoner(), out.plan.init, out.plan.goals, "test",
+                                        {"test.kb", goal, from, 20'000, skip_irrelevant_sensing, families});
   return out;
 }
 
@@ -110,7 +117,100 @@ void check_policy(Compiled& c, const std::string& goal, const std::string& from 
   CHECK(outcome.strong_cyclic == planned.plan.plan.strong);
 }
 
+// The states a PDDL problem reaches, each as the set of its true atoms, and
+// its edges between them: what two encodings must share to be the same
+// problem.
+struct Reached {
+  std::set<std::vector<std::string>> states;
+  std::set<std::pair<std::vector<std::string>, std::vector<std::string>>> edges;
+};
+
+Reached reached(const std::string& domain, const std::string& problem) {
+  pddl::Problem loaded = pddl::load(domain, problem);
+  pddl::StateSpace space = pddl::explore(loaded);
+  auto atoms = [&](const pddl::State& state) {  // by name: the two encodings declare them in other orders
+    std::vector<std::string> names = loaded.true_atoms(state);
+    std::sort(names.begin(), names.end());
+    return names;
+  };
+  Reached out;
+  for (const pddl::State& state : space.states) out.states.insert(atoms(state));
+  for (const pddl::Edge& edge : space.edges) out.edges.insert({atoms(space.states[edge.from]), atoms(space.states[edge.to])});
+  return out;
+}
+
+// The typed export of `goal`, grounded, against the 0-ary export of the
+// same problem: the same states and edges atom for atom, PRP's subset, and
+// a policy with tinoc's success probability. Returns how many schemas the
+// typed export has.
+std::size_t check_typed(Compiled& c, const std::string& goal, const std::string& from = "") {
+  CAPTURE(goal);
+  CAPTURE(from);
+  const tino::fond::FamilyInstances families(c->ast(), c->sources());
+  Planned typed = plan_and_emit(c, goal, from, true, &families);
+  Planned plain = plan_and_emit(c, goal, from, true);
+  REQUIRE(typed.pddl.typed);
+  CHECK_FALSE(plain.pddl.typed);
+  CHECK(typed.pddl.fluents == plain.pddl.fluents);
+  CHECK(typed.pddl.actions == plain.pddl.actions);
+  CHECK(typed.pddl.action_schemas < plain.pddl.action_schemas);
+  for (const std::string& problem : pddl::prp_subset_violations(typed.pddl.domain, typed.pddl.problem)) FAIL_CHECK(problem);
+  const pddl::GroundedText grounded = pddl::ground_typed(typed.pddl.domain, typed.pddl.problem);
+  CHECK(grounded.schemas > 0);
+  const Reached from_typed = reached(grounded.domain, grounded.problem);
+  const Reached from_plain = reached(plain.pddl.domain, plain.pddl.problem);
+  CHECK(from_typed.states.size() == from_plain.states.size());
+  if (from_typed.states != from_plain.states) {
+    std::string typed_only, plain_only;
+    for (const auto& state : from_typed.states) {
+      if (!from_plain.states.count(state)) typed_only += fmt::format("{{{}}} ", fmt::join(state, " "));
+    }
+    for (const auto& state : from_plain.states) {
+      if (!from_typed.states.count(state)) plain_only += fmt::format("{{{}}} ", fmt::join(state, " "));
+    }
+    FAIL_CHECK("states differ: typed only " << typed_only.substr(0, 600) << "\nplain only " << plain_only.substr(0, 600));
+  }
+  CHECK(from_typed.edges == from_plain.edges);
+  tino::fond::FondPddl as_ground = typed.pddl;
+  as_ground.domain = grounded.domain;
+  as_ground.problem = grounded.problem;
+  const PolicyOutcome outcome = run_in_every_world(c, as_ground);
+  MESSAGE(goal, ": typed, ", grounded.schemas, " schemas for ", grounded.instances, " ground actions; tinoc ",
+          typed.plan.plan.success_probability, ", FOND policy ", outcome.success, " over ", outcome.worlds, " worlds");
+  CHECK(outcome.success == doctest::Approx(typed.plan.plan.success_probability).epsilon(1e-9));
+  CHECK(outcome.strong_cyclic == typed.plan.plan.strong);
+  return grounded.schemas;
+}
+
 }  // namespace
+
+TEST_CASE("fond-pddl typed: where families allow it, grounded it is the 0-ary export, with tinoc's probability") {
+  Compiled office = tino::test::compile_file("kb/office.kb");
+  check_typed(office, "Room12");
+  check_typed(office, "Room13", "Room12");
+  check_typed(office, "Room10 ⊔ Room13");
+  Compiled mail = tino::test::compile_file("kb/mail.kb");
+  check_typed(mail, "PkgRoom12", "Corridor1 ⊓ PkgRoom10");
+  Compiled surveillance = tino::test::compile_file("kb/surveillance.kb");
+  check_typed(surveillance, "Corridor1 ⊓ LightRoom10Off", "Corridor1");
+}
+
+TEST_CASE("fond-pddl typed: a KB without families keeps the 0-ary export") {
+  auto check_untyped = [](Compiled& c, const std::string& goal) {
+    CAPTURE(goal);
+    const tino::fond::FamilyInstances families(c->ast(), c->sources());
+    CHECK(families.empty());
+    Planned planned = plan_and_emit(c, goal, "", true, &families);
+    CHECK_FALSE(planned.pddl.typed);
+    CHECK_FALSE(contains(planned.pddl.domain, ":typing"));
+    CHECK(planned.pddl.domain == plan_and_emit(c, goal, "").pddl.domain);
+  };
+  Compiled robocup = tino::test::compile_file("kb/robocup.kb");
+  check_untyped(robocup, "Score");
+  // The generated buildings spell every room out, without `for`.
+  Compiled building = tino::test::compile(tino::bench::office_building_kb({2, tino::bench::KnowledgeMode::forgotten, false}), "building.kb");
+  check_untyped(building, "GoalRoom");
+}
 
 TEST_CASE("fond-pddl policies: the thesis's office, Room12 (3/4) and Room13 from Room12 (3/8)") {
   Compiled c = tino::test::compile_file("kb/office.kb");
