@@ -3,7 +3,7 @@
 # library holds the objects of the compiler's libraries it needs, so that an
 # installed robot program links one more library and no compiler headers.
 find_package(nlohmann_json 3.10 REQUIRED)
-set(tino_onboard_compiler tino_diagnostics tino_frontend tino_kb_grammar tino_kb tino_reasoner tino_foe tino_planner tino_explain tino_driver)
+set(tino_onboard_compiler tino_diagnostics tino_frontend tino_kb_grammar tino_kb tino_reasoner tino_foe tino_planner tino_explain tino_pipeline tino_driver)
 set(tino_onboard_objects "")
 foreach(library IN LISTS tino_onboard_compiler)
   list(APPEND tino_onboard_objects $<TARGET_OBJECTS:${library}>)
