@@ -65,7 +65,6 @@ class Compilation {
   const ast::KnowledgeBase& ast() const { return parsed_ ? parsed_->ast : empty_ast_; }
   const kb::Model& model() const { return elaborated_->model(); }
   reasoner::Reasoner& reasoner() { return reasoned_->reasoner(); }
-  const pipeline::ReasonedKb& reasoned() const { return *reasoned_; }
   pipeline::Extension& extension(std::size_t max_states);
 
  private:

@@ -87,11 +87,11 @@ void FamilyInstances::record(const ast::Identifier& identifier, const SourceMana
   // A location that is not the template of this very name (a polarity sign
   // inside the span, say) teaches nothing.
   if (!instance || expand(*instance) != identifier.text) return;
-  if (ambiguous_.count(identifier.text)) return;
+  if (ambiguous_.count(identifier.text) > 0) return;
   auto [known, inserted] = instances_.try_emplace(identifier.text, *instance);
   if (!inserted && !(known->second == *instance)) {
     instances_.erase(known);
-    ambiguous_.emplace(identifier.text, true);
+    ambiguous_.insert(identifier.text);
   }
 }
 

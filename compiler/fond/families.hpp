@@ -8,6 +8,7 @@
 // the expansion D = 8, R = 12.
 
 #include <map>
+#include <set>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -46,7 +47,7 @@ class FamilyInstances {
   void record(const ast::Identifier& identifier, const SourceManager& sources);
 
   std::map<std::string, NameInstance, std::less<>> instances_;
-  std::map<std::string, bool, std::less<>> ambiguous_;
+  std::set<std::string, std::less<>> ambiguous_;
   std::map<std::uint32_t, FamilyBindings> bindings_;  // by expansion index
   FamilyBindings none_;
 };

@@ -60,9 +60,13 @@ class Writer {
     return count;
   }
 
+  // The (:action ...) blocks written: a lifted group's once.
   std::size_t schema_count() const {
     std::size_t count = goal_actions_.size();
-    for (const Group& group : groups_) count += action_names_[group.members.front()].size() * (1 + action_names_[group.members.front()].front().recall.size());
+    for (const Group& group : groups_) {
+      const std::vector<ActionNames>& names = action_names_[group.members.front()];
+      count += names.size() * (1 + names.front().recall.size());  // per guard
+    }
     return count;
   }
 
