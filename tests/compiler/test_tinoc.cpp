@@ -97,16 +97,19 @@ TEST_CASE("--emit fond-pddl writes a domain and a problem per goal") {
   fs::path dir = fresh_directory("fond");
   Run run = tinoc("kb/office.kb --goal Room12 --task Room12:Room13 --weak --emit fond-pddl -o " + dir.string());
   REQUIRE_MESSAGE(run.code == 0, run.output);
-  for (const char* goal : {"Room12", "Room13"}) {
-    CAPTURE(goal);
-    std::string domain = tino::test::read_file(dir / fmt::format("office_{}.domain.pddl", goal));
-    std::string problem = tino::test::read_file(dir / fmt::format("office_{}.problem.pddl", goal));
+  for (const char* room : {"12", "13"}) {
+    CAPTURE(room);
+    std::string domain = tino::test::read_file(dir / fmt::format("office_Room{}.domain.pddl", room));
+    std::string problem = tino::test::read_file(dir / fmt::format("office_Room{}.problem.pddl", room));
     CHECK(contains(domain, "; KB: kb/office.kb"));
     CHECK(contains(domain, "(oneof"));
+    // office.kb writes its rooms and doors as families: the typed encoding.
+    CHECK(contains(domain, ":typing"));
     CHECK(contains(problem, "(:goal"));
-    CHECK(contains(problem, fmt::format("(k-{})", goal)));
+    CHECK(contains(problem, fmt::format("(k-Room_ Room-{})", room)));
   }
-  // The semantics of the encoding (its state space is the FOE) is checked in tests/fond.
+  // The semantics of the encoding (its state space is the FOE, typed or
+  // not) is checked in tests/fond.
 }
 
 TEST_CASE("a failed run leaves no output file behind") {
