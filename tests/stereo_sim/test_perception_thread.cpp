@@ -13,6 +13,7 @@
 
 #include "behaviors/lps.hpp"
 #include "behaviors/perception_thread.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "sim_camera_support.hpp"
 #include "stereo_lockstep.hpp"
 
@@ -71,9 +72,9 @@ TEST_CASE("perception thread: the control cycle never waits on a frame, and a st
 
 TEST_CASE("LPS range points: a line is kept where the next line confirms it, thinned to one point every 100 mm") {
   const map::Map& map = test::office();
-  behaviors::Lps lps(map, *pioneer::find_robot_params("pion1m"), {15000, 8000, std::numbers::pi});
-  pioneer::RobotState state;
-  state.sip_count = 1;
+  behaviors::Lps lps(map, robot::body_of(*pioneer::find_robot_params("pion1m")), {15000, 8000, std::numbers::pi});
+  behaviors::RobotState state;
+  state.cycle = 1;
   lps.update(state);
   // A wall 1 m ahead, one point every 4 mm over 0.8 m (what 200 columns give), and a lone phantom.
   std::vector<behaviors::Local> wall;
@@ -82,7 +83,7 @@ TEST_CASE("LPS range points: a line is kept where the next line confirms it, thi
   first.push_back({500, 0});
   lps.add_range_points(first);
   CHECK(lps.obstacle_points().empty());  // nothing confirms the first line
-  state.sip_count = 2;
+  state.cycle = 2;
   lps.update(state);
   lps.add_range_points(wall);
   std::size_t kept = 0;
@@ -95,7 +96,7 @@ TEST_CASE("LPS range points: a line is kept where the next line confirms it, thi
   CHECK(kept <= 9);  // 0.8 m at one point every 100 mm
   CHECK(lps.clearance(-0.5, 0.5) == doctest::Approx(1000).epsilon(0.01));
   // A line taken long after the previous one confirms nothing.
-  state.sip_count = 10;
+  state.cycle = 10;
   lps.update(state);
   const std::size_t before = lps.obstacle_points().size();
   lps.add_range_points(std::vector<behaviors::Local>{{700, 0}, {700, 4}, {700, 8}, {700, 12}, {700, 16}, {700, 20}});

@@ -12,6 +12,8 @@
 #include <fmt/format.h>
 
 #include "activity/activity.hpp"
+#include "geometry/geometry.hpp"
+#include "robot/pioneer_adapter.hpp"
 #include "stereo_lockstep.hpp"
 
 using namespace tino;
@@ -19,13 +21,13 @@ using activity::Outcome;
 
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180;
+using geometry::deg_to_rad;
 
 // West of RobotHome, across Corridor1's centre line at 20 degrees to it: the
 // robot, following the corridor west towards Door4, meets its face at 70
 // degrees from the normal, beyond the sonars' specular limit (55 degrees).
-const sim::Panel kSlantedPanel{{{14300, 8050}, {14300 - 1000 * std::cos(20 * kDeg), 8050 - 1000 * std::sin(20 * kDeg)}}};
-constexpr sim::Pose2 kStart{15600, 8000, std::numbers::pi};
+const sim::Panel kSlantedPanel{{{14300, 8050}, {14300 - 1000 * std::cos(deg_to_rad(20)), 8050 - 1000 * std::sin(deg_to_rad(20))}}};
+constexpr geometry::Pose kStart{15600, 8000, std::numbers::pi};
 
 struct Run {
   Outcome outcome = Outcome::stopped;  // FollowCorridor's
@@ -34,7 +36,7 @@ struct Run {
   double closest_mm = 0;          // the robot's edge to the panel, simulator's truth
   std::size_t stereo_points = 0;  // stereo points in the LPS at the closest approach
   std::size_t sonar_points_near_panel = 0;  // sonar echoes the LPS ever kept within 100 mm of the panel
-  sim::Pose2 end;
+  geometry::Pose end;
 };
 
 const activity::Action kFollowToDoor4{"FollowC1ToD4", {"FollowCorridor", {"Corridor1", "Door4"}}, 1};
@@ -50,7 +52,7 @@ Run follow_past_panel(bool camera) {
   hooks.ended = [&](const activity::TraceEntry&, const std::string& why) {
     if (!why.empty()) run.why = why;
   };
-  robot::Controller controller(test::office(), simulation.params(), {kStart.x_mm, kStart.y_mm, kStart.th_rad}, hooks);
+  robot::Controller controller(test::office(), robot::body_of(simulation.params()), kStart, hooks);
   std::optional<behaviors::StereoPerception> perception;
   if (camera) {
     perception.emplace(test::camera_of(simulation), sim::true_calibration({}));
@@ -61,7 +63,7 @@ Run follow_past_panel(bool camera) {
   run.closest_mm = std::numeric_limits<double>::infinity();
   for (int cycle = 0; cycle < 600 && controller.running(); ++cycle) {
     const auto& state = lockstep.advance();
-    if (perception) perception->update(state.sip_count);
+    if (perception) perception->update(state.cycle);
     lockstep.command(controller.cycle(state));
     const auto& truth = simulation.truth().pose;
     const double edge = sim::distance_to_segment({truth.x_mm, truth.y_mm}, kSlantedPanel.surface) - radius;
