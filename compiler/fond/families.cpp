@@ -88,10 +88,10 @@ void FamilyInstances::record(const ast::Identifier& identifier, const SourceMana
   // inside the span, say) teaches nothing.
   if (!instance || expand(*instance) != identifier.text) return;
   if (ambiguous_.count(identifier.text) > 0) return;
-  auto [known, inserted] = instances_.try_emplace(identifier.text, *instance);
+  auto [known, inserted] = instances_.try_emplace(std::string(identifier.text), *instance);
   if (!inserted && !(known->second == *instance)) {
     instances_.erase(known);
-    ambiguous_.insert(identifier.text);
+    ambiguous_.emplace(identifier.text);
   }
 }
 

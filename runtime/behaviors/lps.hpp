@@ -33,8 +33,6 @@ struct SonarEcho {
   Local hit() const;           // where the echo came from, robot frame
 };
 
-double geometry::normalise_angle(double rad);  // into (-pi, pi]
-
 enum class PointSource { sonar, stereo };
 
 // A sonar echo or a stereo range point kept in the LPS (map frame) for a

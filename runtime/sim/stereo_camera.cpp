@@ -346,7 +346,7 @@ stereo::StereoFrame StereoCamera::render(const World& world, const geometry::Pos
     const double u0 = 5.12 * unit_hash(lo.x + 7 * hi.x, lo.y + 3 * hi.y, salt);
     const double albedo = albedo_base + 0.15 * unit_hash(lo.x, lo.y, salt + 1);
     Surface surface{lo.x / 1000, lo.y / 1000, hi.x / 1000, hi.y / 1000, height, albedo, u0, building};
-    if (building) add_door_frames(surface, world.map());
+    if (building && head_.door_frames) add_door_frames(surface, world.map());
     surfaces.push_back(surface);
   };
   const map::Map& map = world.map();

@@ -39,6 +39,10 @@ struct StereoHeadGeometry {
   double wall_height_m = 2.5;      // walls and closed doors; also the ceiling's height
   double obstacle_height_m = 1.0;  // --obstacle boxes
   double max_range_m = 15;         // walls farther away are not drawn (ceiling colour)
+  // Door frames painted beside the jambs: straight vertical lines for the
+  // plumb-line calibration. Off by default: with them the panel avoidance
+  // mission ranges phantoms near Door4 and fails (docs/stereo.md, not yet understood).
+  bool door_frames = false;
 
   // Throws std::invalid_argument for a size, focal length, baseline, height
   // or tilt the renderer cannot use, naming it.

@@ -50,6 +50,7 @@ stereo::PlumbLineParams office_params() {
 TEST_CASE("rendered office views: the building's lines are straight through the simulator's lens, bent without it") {
   sim::StereoHeadGeometry head;
   head.height = 240;
+  head.door_frames = true;
   head.left_lens = {0.12, 166.0, 114.0, 320, 240};
   head.right_lens = {0.09, 154.0, 124.0, 320, 240};
   sim::StereoCamera camera(head);
