@@ -76,33 +76,14 @@ LineInnovation PoseFilter::innovation(const Line& observed, const Eigen::Matrix2
 
 std::optional<RangeInnovation> PoseFilter::innovation(const SonarReading& reading, double half_width_rad,
                                                       double noise, const map::Segment& wall) const {
-  auto predict_range = [&](double x, double y, double theta) -> std::optional<BeamReturn> {
-    const double c = std::cos(theta), s = std::sin(theta);
-    const map::Point sensor{x + c * reading.sensor.x - s * reading.sensor.y, y + s * reading.sensor.x + c * reading.sensor.y};
-    return expected_return(sensor, theta + reading.axis_rad, half_width_rad, wall);
+  const auto predict_range = [&](const geometry::Pose& at) -> std::optional<double> {
+    const double c = std::cos(at.th_rad), s = std::sin(at.th_rad);
+    const map::Point sensor{at.x_mm + c * reading.sensor.x - s * reading.sensor.y,
+                            at.y_mm + s * reading.sensor.x + c * reading.sensor.y};
+    const auto seen = expected_return(sensor, at.th_rad + reading.axis_rad, half_width_rad, wall);
+    return seen ? std::optional(seen->range_mm) : std::nullopt;
   };
-  const double x = state_(0), y = state_(1), theta = state_(2);
-  const auto predicted = predict_range(x, y, theta);
-  if (!predicted) return std::nullopt;
-  // The beam model has corners (where the normal leaves the beam): a central
-  // difference over a small step is its derivative almost everywhere.
-  constexpr double kStepMm = 1, kStepRad = 1e-3;
-  RangeInnovation result;
-  result.jacobian.setZero();
-  const std::array<std::pair<int, double>, 3> steps{{{0, kStepMm}, {1, kStepMm}, {2, kStepRad}}};
-  for (const auto& [index, step] : steps) {
-    double plus[3] = {x, y, theta}, minus[3] = {x, y, theta};
-    plus[index] += step;
-    minus[index] -= step;
-    const auto up = predict_range(plus[0], plus[1], plus[2]), down = predict_range(minus[0], minus[1], minus[2]);
-    if (!up || !down) return std::nullopt;  // at the wall's edge of the beam: no derivative to trust
-    result.jacobian(0, index) = (up->range_mm - down->range_mm) / (2 * step);
-  }
-  result.innovation(0) = reading.range_mm - predicted->range_mm;
-  result.covariance = result.jacobian * covariance_ * result.jacobian.transpose();
-  result.covariance(0, 0) += noise;
-  result.mahalanobis2 = result.innovation(0) * result.innovation(0) / result.covariance(0, 0);
-  return result;
+  return innovation(predict_range, reading.range_mm, noise);
 }
 
 std::optional<RangeInnovation> PoseFilter::innovation(
@@ -110,6 +91,8 @@ std::optional<RangeInnovation> PoseFilter::innovation(
   const geometry::Pose at = pose();
   const auto predicted = predict(at);
   if (!predicted) return std::nullopt;
+  // The beam model has corners (where the normal leaves the beam): a central
+  // difference over a small step is its derivative almost everywhere.
   constexpr double kStepMm = 1, kStepRad = 1e-3;
   RangeInnovation result;
   result.jacobian.setZero();
@@ -119,7 +102,7 @@ std::optional<RangeInnovation> PoseFilter::innovation(
     plus[index] += step;
     minus[index] -= step;
     const auto up = predict({plus[0], plus[1], plus[2]}), down = predict({minus[0], minus[1], minus[2]});
-    if (!up || !down) return std::nullopt;
+    if (!up || !down) return std::nullopt;  // at the edge of what it predicts (a wall leaving the beam): no derivative to trust
     result.jacobian(0, index) = (*up - *down) / (2 * step);
   }
   result.innovation(0) = observed - *predicted;
