@@ -137,15 +137,10 @@ void check_world(const DoorWorld& world) {
 
 TEST_CASE("ring100-robot: the far room's first door open - in through Door101") { check_world({"ring100-door101.svg", {}}); }
 
-// Skipped under the sanitizers, not hidden: in the Debug ASan+UBSan build
-// (8x) this world's long way round once lost the robot's place along
-// Corridor70 (the KA state went back to Corridor33, the follow timed out, the
-// replan drove back along the top row): the localiser's along-corridor drift
-// on the ring. The drift is fixed (door jambs as along-corridor observations:
-// test_ring_home.cpp drives the whole row within 36 mm in Release); the skip
-// stays until this case has been run under the sanitizers again.
-TEST_CASE("ring100-robot: Door101 and every other door passed closed - round the ring and in through Door100" *
-          doctest::skip(test::sanitized_build)) {
+// The long way round: under the sanitizers (8x) it once lost the robot's
+// place along Corridor70, before door jambs were along-corridor observations
+// (test_ring_home.cpp drives the whole row within 36 mm).
+TEST_CASE("ring100-robot: Door101 and every other door passed closed - round the ring and in through Door100") {
   const std::vector<std::string> passed = doors_passed();
   REQUIRE(passed.size() >= 4);
   std::vector<std::string> closed;
