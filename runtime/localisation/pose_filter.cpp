@@ -76,11 +76,18 @@ LineInnovation PoseFilter::innovation(const Line& observed, const Eigen::Matrix2
 
 std::optional<RangeInnovation> PoseFilter::innovation(const SonarReading& reading, double half_width_rad,
                                                       double noise, const map::Segment& wall) const {
-  const auto predict_range = [&](const geometry::Pose& at) -> std::optional<double> {
+  // The prediction captures one reference, so that std::function keeps it
+  // in place: this runs for every echo of every cycle, and must not allocate.
+  const struct Beam {
+    const SonarReading& reading;
+    double half_width_rad;
+    const map::Segment& wall;
+  } beam{reading, half_width_rad, wall};
+  const auto predict_range = [&beam](const geometry::Pose& at) -> std::optional<double> {
     const double c = std::cos(at.th_rad), s = std::sin(at.th_rad);
-    const map::Point sensor{at.x_mm + c * reading.sensor.x - s * reading.sensor.y,
-                            at.y_mm + s * reading.sensor.x + c * reading.sensor.y};
-    const auto seen = expected_return(sensor, at.th_rad + reading.axis_rad, half_width_rad, wall);
+    const map::Point sensor{at.x_mm + c * beam.reading.sensor.x - s * beam.reading.sensor.y,
+                            at.y_mm + s * beam.reading.sensor.x + c * beam.reading.sensor.y};
+    const auto seen = expected_return(sensor, at.th_rad + beam.reading.axis_rad, beam.half_width_rad, beam.wall);
     return seen ? std::optional(seen->range_mm) : std::nullopt;
   };
   return innovation(predict_range, reading.range_mm, noise);
