@@ -17,6 +17,7 @@
 #include "stereo/calibration_file.hpp"
 #include "support/files.hpp"
 #include "support/run_command.hpp"
+#include "support/office_map.hpp"
 
 using namespace tino;
 
@@ -47,7 +48,7 @@ struct SimWithCamera {
     options.log = [](std::string_view) {};
     options.on_cycle = [this](const sim::Simulation& s) { camera->on_cycle(s); };
     server = std::make_unique<sim::SimServer>(
-        sim::Simulation(sim::World(map::load_map(TINO_SOURCE_DIR "/kb/office.map")), *pioneer::find_robot_params("pion1m"),
+        sim::Simulation(sim::World(test::office_map()), *pioneer::find_robot_params("pion1m"),
                         scenario, {}),
         options);
     server->start();
@@ -76,7 +77,7 @@ TEST_CASE("robot program --camera: Room12 with Door4 sensed open by stereo, the 
   CHECK(has(r, "camera: "));
   CHECK_FALSE(has(r, "the camera stopped"));
   const auto pose = sim.server->snapshot().truth.pose;
-  CHECK(map::load_map(TINO_SOURCE_DIR "/kb/office.map").find_room("Room12")->contains({pose.x_mm, pose.y_mm}));
+  CHECK(test::office_map().find_room("Room12")->contains({pose.x_mm, pose.y_mm}));
 }
 
 TEST_CASE("robot program --camera: a camera that stops fails SenseDoorStereo with its reason, and the run ends cleanly") {

@@ -83,6 +83,14 @@ Disturbed run_disturbed(std::uint64_t jump_cycle, double dx, double dy, int dth_
   return result;
 }
 
+// The mission's end by the simulator's truth, and the KA state agreeing with
+// it: it knew Room12 at the end, where the robot truly is.
+void check_in_room12(const test::MonitoredRun& run) {
+  CHECK(run.outcome == Outcome::succeeded);
+  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
+  CHECK(run.printed("knows Room12"));
+}
+
 }  // namespace
 
 TEST_CASE("office Room12: the robot moved a metre in Corridor1 relocalises, the KA state follows, it reaches Room12") {
@@ -116,10 +124,7 @@ TEST_CASE("office Room12: the robot moved a metre in Corridor1 relocalises, the 
   REQUIRE(disturbed.recovered_cycle > 0);
   CHECK(disturbed.recovered_cycle < 40 + 60);  // within 6 s of the jump
   CHECK(disturbed.worst_after_recovery_mm < 300);
-  CHECK(run.outcome == Outcome::succeeded);
-  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
-  // The KA state followed the corrected pose: it knew Room12 at the end, where the robot truly is.
-  CHECK(run.printed("knows Room12"));
+  check_in_room12(run);
 }
 
 TEST_CASE("office Room12: the robot moved 850 mm and turned 15 degrees at 12 s relocalises and reaches Room12") {
@@ -133,9 +138,7 @@ TEST_CASE("office Room12: the robot moved 850 mm and turned 15 degrees at 12 s r
   REQUIRE(disturbed.recovered_cycle > 0);
   CHECK(disturbed.recovered_cycle < 120 + 60);
   CHECK(disturbed.worst_after_recovery_mm < 300);
-  CHECK(run.outcome == Outcome::succeeded);
-  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
-  CHECK(run.printed("knows Room12"));
+  check_in_room12(run);
 }
 
 TEST_CASE("office Room12: the robot moved a metre straight along Corridor1 is found by the door jambs, and reaches Room12") {
@@ -153,7 +156,5 @@ TEST_CASE("office Room12: the robot moved a metre straight along Corridor1 is fo
   REQUIRE(disturbed.recovered_cycle > 0);
   CHECK(disturbed.recovered_cycle < 25 + 100);  // within 10 s of the jump
   CHECK(disturbed.worst_after_recovery_mm < 300);
-  CHECK(run.outcome == Outcome::succeeded);
-  CHECK(test::inside(*test::office_map().find_room("Room12"), run.truth, 300));
-  CHECK(run.printed("knows Room12"));
+  check_in_room12(run);
 }
